@@ -1,0 +1,25 @@
+//! The plugins core itself registers: the domain-independent evaluators.
+
+use crate::evaluator::{MctsValue, WinScore};
+use crate::registry::{Build, Default, Descriptor, Param};
+
+inventory::submit! {
+    Descriptor {
+        name: "win-score",
+        summary: "GVGAI WinScoreHeuristic: +1000 on a win, -1000 on a loss, else the score",
+        params: &[
+            Param { name: "win", default: Default::Float(1000.0), doc: "value of a won state" },
+            Param { name: "loss", default: Default::Float(-1000.0), doc: "value of a lost state" },
+        ],
+        build: Build::Evaluator(|p| Ok(Box::new(WinScore { win: p.float("win")?, loss: p.float("loss")? }))),
+    }
+}
+
+inventory::submit! {
+    Descriptor {
+        name: "mcts-value",
+        summary: "GVGAI sample MCTS value: the score plus 1e7 on a win, minus 1e7 on a loss",
+        params: &[Param { name: "bonus", default: Default::Float(1e7), doc: "added on a win, subtracted on a loss" }],
+        build: Build::Evaluator(|p| Ok(Box::new(MctsValue { bonus: p.float("bonus")? }))),
+    }
+}

@@ -1,0 +1,2 @@
+//! The Physical Travelling Salesman Problem domain (work in progress: see the PTSP issue).
+#![deny(missing_docs)]

@@ -1,0 +1,2 @@
+//! A GVGAI-compatible VGDL engine (work in progress: see the VGDL issue).
+#![deny(missing_docs)]
