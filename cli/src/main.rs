@@ -1,1 +1,61 @@
-fn main() {}
+//! `rhea`: the command line over Rhea's crates. It parses flags, calls the libraries and prints.
+
+mod agents;
+mod cmd_check;
+mod cmd_list;
+mod cmd_play;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+// Link every plugin crate so their registrations are in the binary.
+use rhea_custom_seeder as _;
+use rhea_operators as _;
+use rhea_ptsp as _;
+use rhea_seeders as _;
+use rhea_vgdl as _;
+
+/// Rolling horizon evolution and MCTS on GVGAI-style games and the Physical TSP.
+#[derive(Parser)]
+#[command(name = "rhea", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// List every registered plugin with its parameters and defaults.
+    ///
+    /// Example: rhea list
+    List(cmd_list::ListArgs),
+    /// Validate pipeline (agent) files without running them.
+    ///
+    /// Example: rhea check configs/agents/a-vanilla.toml
+    Check(cmd_check::CheckArgs),
+    /// Play one episode with one agent and print `result: win|loss|none score=S ticks=T fm_calls=C`.
+    ///
+    /// Example: rhea play --agent a-vanilla --game gridwalk --seed 7
+    Play(cmd_play::PlayArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Some(Command::List(a)) => cmd_list::run(a),
+        Some(Command::Check(a)) => cmd_check::run(a),
+        Some(Command::Play(a)) => cmd_play::run(a),
+        None => {
+            eprintln!("rhea: no command given; see `rhea --help`");
+            Ok(())
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

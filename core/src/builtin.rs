@@ -1,6 +1,6 @@
 //! The plugins core itself registers: the domain-independent evaluators.
 
-use crate::evaluator::{MctsValue, WinScore};
+use crate::evaluator::{MctsValue, RawScore, WinScore};
 use crate::registry::{Build, Default, Descriptor, Param};
 
 inventory::submit! {
@@ -21,5 +21,14 @@ inventory::submit! {
         summary: "GVGAI sample MCTS value: the score plus 1e7 on a win, minus 1e7 on a loss",
         params: &[Param { name: "bonus", default: Default::Float(1e7), doc: "added on a win, subtracted on a loss" }],
         build: Build::Evaluator(|p| Ok(Box::new(MctsValue { bonus: p.float("bonus")? }))),
+    }
+}
+
+inventory::submit! {
+    Descriptor {
+        name: "score",
+        summary: "the raw game score, with no bonus for winning or losing",
+        params: &[],
+        build: Build::Evaluator(|_| Ok(Box::new(RawScore))),
     }
 }

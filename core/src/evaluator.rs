@@ -68,3 +68,13 @@ impl Evaluator for MctsValue {
         }
     }
 }
+
+/// The raw game score of the simulated state, whatever the outcome.
+#[derive(Clone, Debug, Default)]
+pub struct RawScore;
+
+impl Evaluator for RawScore {
+    fn evaluate(&self, ctx: &dyn SearchContext) -> f64 {
+        ctx.score()
+    }
+}

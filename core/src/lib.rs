@@ -39,7 +39,7 @@ pub mod testing;
 pub use agent::{Agent, AgentSettings};
 pub use episode::{EpisodeOptions, EpisodeResult, play_episode, play_from};
 pub use error::{ConfigError, Location};
-pub use evaluator::{Evaluator, MctsValue, WinScore};
+pub use evaluator::{Evaluator, MctsValue, RawScore, WinScore};
 pub use game::{Action, Game, Outcome};
 pub use genome::{Gene, Genome, Population};
 pub use operator::{Breeding, Operator, Stage};

@@ -92,8 +92,13 @@ impl PluginSpec {
     /// Where `key` is written inside this table, or the table's start, or nothing for specs built in code.
     pub fn location_of(&self, key: &str) -> Option<Location> {
         let src = self.source.as_ref()?;
-        let end = self.span.end.min(src.text.len());
-        let start = self.span.start.min(end);
+        let start = self.span.start.min(src.text.len());
+        let mut end = self.span.end.clamp(start, src.text.len());
+        // A `[table]` or `[[array]]` span covers only its header: its keys run to the next header.
+        if src.text[start..].starts_with('[') {
+            let body = src.text[start..].find('\n').map_or(src.text.len(), |i| start + i);
+            end = src.text[body..].find("\n[").map_or(src.text.len(), |i| body + i + 1);
+        }
         let off = find_key(&src.text[start..end], key).map_or(start, |o| start + o);
         Some(src.location(off))
     }

@@ -2,7 +2,7 @@
 //!
 //! A plugin crate registers each plugin once:
 //!
-//! ```ignore
+//! ```text
 //! inventory::submit! {
 //!     rhea_core::Descriptor {
 //!         kind: PluginKind::Seeder,

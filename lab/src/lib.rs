@@ -1,1 +1,4 @@
-//! placeholder
+//! Rhea's laboratory: experiment grids, the parallel runner, the results store, statistics and reports.
+#![deny(missing_docs)]
+
+pub mod stats;
