@@ -1,0 +1,64 @@
+//! The `shift-buffer` seeder: last decision's population, shifted by the action played.
+
+use rhea_core::registry::{Build, Descriptor};
+use rhea_core::{Evaluator, Gene, Population, SearchContext, Seeder};
+
+use crate::common::fill_random;
+
+/// Carries the final population of the last decision forward (Gaina et al.'s shift buffer): each
+/// individual drops its first gene and gets a random gene appended. The first decision of an episode
+/// (or after `reset`) is random; so is every individual the buffer cannot supply when P or L changed,
+/// and any gene outside the current action range is redrawn. Fitness is not carried (the state moved).
+/// Spends no forward-model call.
+#[derive(Clone, Debug, Default)]
+pub struct ShiftBufferSeeder {
+    buffer: Population,
+    filled: bool,
+}
+
+impl Seeder for ShiftBufferSeeder {
+    fn seed(&mut self, ctx: &mut dyn SearchContext, _evaluator: &dyn Evaluator, pop: &mut Population) {
+        let n = ctx.num_actions() as u32;
+        if n == 0 {
+            return;
+        }
+        let l = pop.length();
+        let carried = if self.filled && self.buffer.length() == l { self.buffer.size().min(pop.size()) } else { 0 };
+        let rng = ctx.rng();
+        for i in 0..pop.size() {
+            let genes = pop.genes_mut(i);
+            if i < carried && l > 0 {
+                genes[..l - 1].copy_from_slice(&self.buffer.genes(i)[1..]);
+                for g in &mut genes[..l - 1] {
+                    if *g >= n {
+                        fill_random(std::slice::from_mut::<Gene>(g), n, rng);
+                    }
+                }
+                fill_random(&mut genes[l - 1..], n, rng);
+            } else {
+                fill_random(genes, n, rng);
+            }
+        }
+    }
+
+    fn observe(&mut self, final_population: &Population, _played: usize) {
+        self.buffer.reset(final_population.size(), final_population.length());
+        for i in 0..final_population.size() {
+            self.buffer.genes_mut(i).copy_from_slice(final_population.genes(i));
+        }
+        self.filled = true;
+    }
+
+    fn reset(&mut self) {
+        self.filled = false;
+    }
+}
+
+inventory::submit! {
+    Descriptor {
+        name: "shift-buffer",
+        summary: "last decision's final population shifted by one gene, a random gene appended",
+        params: &[],
+        build: Build::Seeder(|_| Ok(Box::new(ShiftBufferSeeder::default()))),
+    }
+}
