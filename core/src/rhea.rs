@@ -15,6 +15,11 @@ pub const DEFAULT_POPULATION: usize = 10;
 /// Individual length when a pipeline gives none (GVGAI's sample RHEA).
 pub const DEFAULT_LENGTH: usize = 10;
 
+/// The largest population a pipeline may ask for (a guard against configs that would exhaust memory).
+pub const MAX_POPULATION: usize = 10_000;
+/// The longest individual a pipeline may ask for.
+pub const MAX_LENGTH: usize = 10_000;
+
 /// Plays the actions in `genes` from the root until the game ends, the genes run out or the
 /// budget is spent, and returns the evaluator's value of the state reached.
 pub fn evaluate_sequence(ctx: &mut dyn SearchContext, genes: &[Gene], evaluator: &dyn Evaluator) -> f64 {
@@ -87,6 +92,12 @@ impl Rhea {
         }
         if l == 0 {
             return Err(spec.error("length", "length must be at least 1"));
+        }
+        if p > MAX_POPULATION {
+            return Err(spec.error("population", format!("population {p} is above the maximum {MAX_POPULATION}")));
+        }
+        if l > MAX_LENGTH {
+            return Err(spec.error("length", format!("length {l} is above the maximum {MAX_LENGTH}")));
         }
         let seeder = registry::build_seeder(spec.seeder.as_ref().unwrap_or(&PluginSpec::new("random")))?;
         let evaluator = registry::build_evaluator(spec.evaluator.as_ref().unwrap_or(&PluginSpec::new("win-score")))?;

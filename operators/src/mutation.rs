@@ -4,6 +4,9 @@ use rand::{Rng, RngCore};
 use rhea_core::registry::{Build, Default, Descriptor, Param};
 use rhea_core::{Breeding, Gene, Operator, Stage};
 
+/// The most positions `one-gene-mutation` may change per child (a guard against runaway configs).
+pub const MAX_MUTATED_GENES: usize = 1024;
+
 /// Sets gene `j` of `genes` to a uniformly random value in `0..n` other than its current one
 /// (when `n > 1`; with one legal value nothing can change). Shared with seeders that build
 /// "mutations of the first individual".
@@ -82,7 +85,13 @@ inventory::submit! {
             Param { name: "genes", default: Default::Int(1), doc: "positions mutated per child" },
             Param { name: "allow_same", default: Default::Bool(false), doc: "allow redrawing the old value (GVGAI sample)" },
         ],
-        build: Build::Operator(|p| Ok(Box::new(OneGeneMutation { genes: p.count("genes", 0)?, allow_same: p.bool("allow_same")? }))),
+        build: Build::Operator(|p| {
+            let genes = p.count("genes", 0)?;
+            if genes > MAX_MUTATED_GENES {
+                return Err(format!("parameter `genes` is {genes}, expected at most {MAX_MUTATED_GENES}"));
+            }
+            Ok(Box::new(OneGeneMutation { genes, allow_same: p.bool("allow_same")? }))
+        }),
     }
 }
 

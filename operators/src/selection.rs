@@ -54,14 +54,18 @@ inventory::submit! {
         summary: "tournament of `size` distinct individuals; its best `parents` become the parents",
         params: &[
             Param { name: "size", default: Default::Int(2), doc: "individuals per tournament (at most 16)" },
-            Param { name: "parents", default: Default::Int(2), doc: "parents taken from the tournament" },
+            Param { name: "parents", default: Default::Int(2), doc: "parents taken from the tournament (at most 16)" },
         ],
         build: Build::Operator(|p| {
             let size = p.count("size", 1)?;
             if size > 16 {
                 return Err(format!("parameter `size` is {size}, expected at most 16"));
             }
-            Ok(Box::new(Tournament { size, parents: p.count("parents", 1)? }))
+            let parents = p.count("parents", 1)?;
+            if parents > 16 {
+                return Err(format!("parameter `parents` is {parents}, expected at most 16"));
+            }
+            Ok(Box::new(Tournament { size, parents }))
         }),
     }
 }
