@@ -6,9 +6,10 @@ use rhea_core::{Evaluator, Population, SearchContext, Seeder};
 
 use crate::common::{EPSILON, fill_random, fill_with_mutants, noise};
 
-/// Save slots the seeder uses for the chain's current state and the best next state; chosen high so
-/// they stay clear of slots other plugins in the same decision may use from 0 up.
-pub const SLOTS: [usize; 2] = [1_000, 1_001];
+/// Save slots the seeder uses for the chain's current state and the best next state. Nothing else runs
+/// while a seeder seeds, and the slots are scratch afterwards, so the lowest two keep the context's slot
+/// table small.
+pub const SLOTS: [usize; 2] = [0, 1];
 
 /// The B-1SLA-S seeder (seed paper, section IV-C).
 ///
