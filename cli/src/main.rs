@@ -3,7 +3,10 @@
 mod agents;
 mod cmd_check;
 mod cmd_list;
+mod cmd_merge;
 mod cmd_play;
+mod cmd_report;
+mod cmd_run;
 
 use std::process::ExitCode;
 
@@ -38,6 +41,18 @@ enum Command {
     ///
     /// Example: rhea play --agent a-vanilla --game gridwalk --seed 7
     Play(cmd_play::PlayArgs),
+    /// Run an experiment grid in parallel into a results file (resumable, shardable), then print its report.
+    ///
+    /// Example: rhea run configs/experiments/paper-2017.toml --resume
+    Run(cmd_run::RunArgs),
+    /// Tables (Markdown, CSV, LaTeX), SVG charts and an HTML page from results files.
+    ///
+    /// Example: rhea report results/paper-2017.jsonl --html
+    Report(cmd_report::ReportArgs),
+    /// Combine shard results files into one (one row per run; conflicting rows are an error).
+    ///
+    /// Example: rhea merge -o results/paper-2017.jsonl results/shard-*.jsonl
+    Merge(cmd_merge::MergeArgs),
 }
 
 fn main() -> ExitCode {
@@ -46,10 +61,11 @@ fn main() -> ExitCode {
         Some(Command::List(a)) => cmd_list::run(a),
         Some(Command::Check(a)) => cmd_check::run(a),
         Some(Command::Play(a)) => cmd_play::run(a),
-        None => {
-            eprintln!("rhea: no command given; see `rhea --help`");
-            Ok(())
-        }
+        Some(Command::Run(a)) => cmd_run::run(a),
+        Some(Command::Report(a)) => cmd_report::run(a),
+        Some(Command::Merge(a)) => cmd_merge::run(a),
+        // `cargo run --release` with no arguments: the bundled quick comparison.
+        None => cmd_run::run_default(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

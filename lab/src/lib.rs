@@ -1,6 +1,24 @@
 //! Rhea's laboratory: experiment grids, the parallel runner, the results store, statistics and reports.
+//!
+//! * [`experiment::Experiment`] is an experiment file: agents with a grid of (P, L) configurations,
+//!   games, levels, repetitions and a master seed.
+//! * [`runner`] expands it into runs ([`row::RunKey`]), plays them in parallel and appends one
+//!   [`row::Row`] per run to a results file ([`store`]), resuming, sharding and [`merge`]-ing.
+//! * [`stats`] holds the statistics (Mann-Whitney U, standard errors) and [`report`] turns rows into
+//!   the paper's tables and figures (Markdown, CSV, LaTeX, SVG, HTML).
+//! * [`domains`] resolves a game name to a playable game and [`play`] plays one episode.
+//!
+//! Reports are functions of rows: every number in them is recomputed from a results file, whatever
+//! order its rows were written in.
 #![deny(missing_docs)]
 
+pub mod animate;
 pub mod domains;
+pub mod experiment;
+pub mod merge;
 pub mod play;
+pub mod report;
+pub mod row;
+pub mod runner;
 pub mod stats;
+pub mod store;

@@ -1,0 +1,97 @@
+//! `rhea run`: play an experiment grid in parallel into a results file, then print its report.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Result;
+use rhea_lab::experiment::Experiment;
+use rhea_lab::report::Report;
+use rhea_lab::row::Header;
+use rhea_lab::runner::{self, RunOptions, Shard};
+use rhea_lab::store;
+
+/// The experiment `rhea run` (and `cargo run --release` with no arguments) plays when given none.
+pub const QUICK_EXPERIMENT: &str = include_str!("../../configs/experiments/quick.toml");
+/// The folder the embedded experiment's agent paths are relative to (this checkout's).
+pub const QUICK_EXPERIMENT_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../configs/experiments");
+
+/// Arguments of `rhea run`.
+#[derive(clap::Args, Default)]
+pub struct RunArgs {
+    /// The experiment file (default: the bundled quick comparison, configs/experiments/quick.toml).
+    #[arg(value_name = "EXPERIMENT")]
+    pub experiment: Option<PathBuf>,
+    /// The results file (default: the experiment's `output`).
+    #[arg(long, short, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Continue an existing results file, skipping the runs it already has.
+    #[arg(long)]
+    pub resume: bool,
+    /// Run only slice K of N of the grid (1 <= K <= N); merge the shards with `rhea merge`.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<Shard>,
+    /// Worker threads (default: one per core).
+    #[arg(long, short = 'j', value_name = "N")]
+    pub threads: Option<usize>,
+    /// A GVGAI-style games folder (default: the experiment's `games_dir`, `RHEA_GVGAI_DIR`, or the bundled games).
+    #[arg(long, value_name = "DIR")]
+    pub games_dir: Option<PathBuf>,
+    /// Do not draw the progress bar.
+    #[arg(long)]
+    pub no_progress: bool,
+    /// Do not print the report when the runs are done.
+    #[arg(long)]
+    pub no_report: bool,
+}
+
+/// Runs the experiment, then prints a summary and the Markdown report of its runs.
+pub fn run(args: &RunArgs) -> Result<()> {
+    let exp = match &args.experiment {
+        Some(p) => Experiment::load(p)?,
+        None => Experiment::parse(QUICK_EXPERIMENT, "configs/experiments/quick.toml", Path::new(QUICK_EXPERIMENT_DIR))?,
+    };
+    let options = RunOptions {
+        output: args.out.clone(),
+        resume: args.resume,
+        shard: args.shard,
+        progress: !args.no_progress,
+        games_dir: args.games_dir.clone(),
+        threads: args.threads,
+    };
+    let out = options.output.clone().unwrap_or_else(|| exp.output.clone());
+    let runs = runner::expand(&exp);
+    eprintln!(
+        "rhea: experiment `{}`: {} runs ({} agent variants x {} games x {} levels x {} repetitions){} -> {}",
+        exp.name,
+        runs.len(),
+        exp.variants.len(),
+        exp.games.len(),
+        exp.levels.len(),
+        exp.repetitions,
+        args.shard.map_or(String::new(), |s| format!(", shard {}/{}", s.index, s.count)),
+        out.display()
+    );
+    let start = std::time::Instant::now();
+    let summary = runner::run_experiment(&exp, &options)?;
+    eprintln!(
+        "rhea: {} runs played ({} errors), {} already present, in {:.1} s",
+        summary.played,
+        summary.errors,
+        summary.skipped,
+        start.elapsed().as_secs_f64()
+    );
+    if !args.no_report {
+        let results = store::read(&out)?;
+        let keys: std::collections::HashSet<String> =
+            runner::select_shard(runs, args.shard).into_iter().map(|r| r.key.id()).collect();
+        let rows: Vec<_> = results.rows.into_iter().filter(|r| keys.contains(&r.key)).collect();
+        let report = Report::new(Header::new(&exp.name, exp.seed), &rows);
+        println!("{}", report.markdown());
+        eprintln!("rhea: `rhea report {}` writes CSV, LaTeX, SVG charts and (with --html) an HTML page", out.display());
+    }
+    Ok(())
+}
+
+/// What `rhea` with no command does: the bundled quick experiment, resumed if its results exist.
+pub fn run_default() -> Result<()> {
+    run(&RunArgs { resume: true, ..RunArgs::default() })
+}
