@@ -39,6 +39,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     std::fs::write(&out, render_svg(&game, &states))?;
+    // The positions as `x y` lines, for plotting tools.
+    let xy: String = states.iter().map(|s| format!("{} {}\n", s.pos[0], s.pos[1])).collect();
+    std::fs::write(format!("{out}.xy"), xy)?;
     println!("{}", status_line(&game, &state));
     println!(
         "{:?} score {} ticks {} decisions {} fm calls {} in {secs:.2}s -> {out}",

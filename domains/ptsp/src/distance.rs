@@ -17,6 +17,9 @@ const UNREACHED: u32 = u32::MAX;
 const ORTHO: u32 = 5;
 /// A diagonal step, in fifths of a pixel.
 const DIAG: u32 = 7;
+/// Circular buckets of Dial's algorithm: every pending distance lies within `BUCKETS` of the one being
+/// expanded (sources are at most `5 * 7` away from the waypoint, steps at most `DIAG`).
+const BUCKETS: u32 = 64;
 /// Fifths of a pixel per pixel.
 const SCALE: f64 = 5.0;
 
@@ -109,12 +112,12 @@ impl DistanceField {
     pub fn new(clearance: &Clearance, wx: usize, wy: usize) -> DistanceField {
         let (w, h) = (clearance.width, clearance.height);
         let mut dist = vec![UNREACHED; w * h];
-        let mut buckets: Vec<Vec<usize>> = vec![Vec::new(); (DIAG + 1) as usize];
+        let mut buckets: Vec<Vec<usize>> = vec![Vec::new(); BUCKETS as usize];
         let mut pending = 0usize;
         let mut seed = |dist: &mut Vec<u32>, i: usize, d: u32, buckets: &mut Vec<Vec<usize>>| {
             if d < dist[i] {
                 dist[i] = d;
-                buckets[(d % (DIAG + 1)) as usize].push(i);
+                buckets[(d % BUCKETS) as usize].push(i);
                 pending += 1;
             }
         };
@@ -132,10 +135,10 @@ impl DistanceField {
                 }
             }
         }
-        // Dial's algorithm: edge costs are at most DIAG, so DIAG + 1 circular buckets suffice.
+        // Dial's algorithm over circular buckets.
         let mut current = 0u32;
         while pending > 0 {
-            let b = (current % (DIAG + 1)) as usize;
+            let b = (current % BUCKETS) as usize;
             while let Some(i) = buckets[b].pop() {
                 pending -= 1;
                 if dist[i] != current {
@@ -158,7 +161,7 @@ impl DistanceField {
                     let nd = current + cost;
                     if nd < dist[j] {
                         dist[j] = nd;
-                        buckets[(nd % (DIAG + 1)) as usize].push(j);
+                        buckets[(nd % BUCKETS) as usize].push(j);
                         pending += 1;
                     }
                 }

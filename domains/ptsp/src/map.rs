@@ -62,15 +62,20 @@ impl PtspMap {
     pub fn parse(text: &str, file: &str) -> Result<PtspMap, PtspError> {
         let mut lines = text.split('\n').map(|l| l.strip_suffix('\r').unwrap_or(l)).enumerate();
         let (mut height, mut width, mut kind) = (None, None, None);
+        let total_lines = text.split('\n').count();
         loop {
             let Some((i, line)) = lines.next() else {
-                let n = text.split('\n').count();
-                return Err(PtspError::parse(file, n, 1, "expected a `map` line after the header"));
+                return Err(PtspError::parse(file, total_lines, 1, "expected a `map` line after the header"));
             };
             let ln = i + 1;
             let mut words = line.split_whitespace();
             let Some(key) = words.next() else {
-                return Err(PtspError::parse(file, ln, 1, "expected `type`, `height`, `width` or `map`"));
+                let what = if ln == total_lines {
+                    "a `map` line after the header"
+                } else {
+                    "`type`, `height`, `width` or `map`"
+                };
+                return Err(PtspError::parse(file, ln, 1, format!("expected {what}")));
             };
             let value = words.next();
             let value_col = line.find(value.unwrap_or("")).map_or(1, |o| o + 1);
@@ -147,6 +152,9 @@ impl PtspMap {
             };
             last_line = i;
             let ln = i + 1;
+            if line.is_empty() {
+                return Err(PtspError::parse(file, ln, 1, format!("expected {h} map rows, found {y}")));
+            }
             let mut x = 0;
             for (col, ch) in line.chars().enumerate() {
                 if x == w {

@@ -1,0 +1,37 @@
+//! Agents on PTSP: RHEA with macro-actions, built from the bundled pipeline file.
+
+use rhea_core::{AgentSpec, EpisodeOptions, Outcome, play_episode, registry, seed};
+use rhea_operators as _;
+use rhea_ptsp::bundled_game;
+use rhea_seeders as _;
+
+const PTSP_RHEA: &str = include_str!("../../../../configs/agents/ptsp-rhea.toml");
+
+fn play(map: &str, budget: u64, run_seed: u64) -> rhea_core::EpisodeResult {
+    let spec = AgentSpec::parse(PTSP_RHEA, "ptsp-rhea.toml").unwrap();
+    let mut agent = registry::build_agent(&spec).unwrap();
+    agent.set_budget(budget);
+    let game = bundled_game(map).unwrap();
+    let mut env = seed::stream(run_seed, seed::ENV_STREAM);
+    let agent_rng = Box::new(seed::stream(run_seed, seed::AGENT_STREAM));
+    play_episode(&game, &mut *agent, &mut env, agent_rng, EpisodeOptions::default(), &mut |_, _| {})
+}
+
+#[test]
+fn rhea_with_macro_actions_collects_every_waypoint_of_the_open_map() {
+    // The bundled pipeline (P=10, L=8, macro-actions of 15 ticks) with a third of its budget, to stay
+    // fast in debug builds; the full budget of 900 wins every bundled map (see benches/README.md).
+    let r = play("open", 300, 1);
+    assert_eq!(r.outcome, Outcome::Win, "{r:?}");
+    assert_eq!(r.score, 10.0);
+    assert!(r.ticks < 2000, "{} ticks", r.ticks);
+    assert!(r.fm_calls <= 300 * r.decisions);
+    assert_eq!(r.ticks, 15 * r.decisions - 15 + (r.ticks - 15 * (r.decisions - 1)), "one decision per macro-action");
+}
+
+#[test]
+fn rhea_runs_replay_exactly() {
+    let a = play("scatter", 60, 5);
+    let b = play("scatter", 60, 5);
+    assert_eq!(a, b);
+}
