@@ -15,6 +15,23 @@ use crate::route::{self, Route, UNREACHABLE_LEG};
 /// The macro-action length when none is given (Perez's PTSP controllers: 15 ticks).
 pub const DEFAULT_MACRO_LENGTH: u32 = 15;
 
+/// The longest macro-action accepted, in ticks (longer than any per-waypoint step limit).
+pub const MAX_MACRO_LENGTH: u32 = 1000;
+
+/// Splits a game spec `MAP` or `MAP@TICKS` (the part after `ptsp:` in a game name) into the map name
+/// and the macro-action length ([`DEFAULT_MACRO_LENGTH`] when no `@` is given).
+pub fn parse_game_spec(spec: &str) -> Result<(&str, u32), PtspError> {
+    match spec.rsplit_once('@') {
+        None => Ok((spec, DEFAULT_MACRO_LENGTH)),
+        Some((map, ticks)) => match ticks.parse::<u32>() {
+            Ok(t) if (1..=MAX_MACRO_LENGTH).contains(&t) && !map.is_empty() => Ok((map, t)),
+            _ => Err(PtspError::Invalid(format!(
+                "game `ptsp:{spec}`: expected `MAP` or `MAP@TICKS` with TICKS in 1 to {MAX_MACRO_LENGTH}"
+            ))),
+        },
+    }
+}
+
 /// The most pixels x waypoints the distance fields may cover (4 bytes each: 1 GiB).
 pub const MAX_FIELD_PIXELS: usize = 1 << 28;
 
@@ -53,6 +70,7 @@ pub struct PtspGame {
     def: Arc<PtspDef>,
     macro_length: u32,
     name: String,
+    map_name: String,
 }
 
 impl fmt::Debug for PtspGame {
@@ -107,7 +125,8 @@ impl PtspGame {
         let route = route::plan(&from_start, &between);
         let unreachable = fields.iter().map(DistanceField::max_finite).fold(0.0, f64::max) + 100.0;
         let def = PtspDef { map, physics, fields, from_start, between, route, unreachable };
-        Ok(PtspGame { def: Arc::new(def), macro_length: DEFAULT_MACRO_LENGTH, name: format!("ptsp:{name}") })
+        let map_name = name.to_string();
+        Ok(PtspGame { def: Arc::new(def), macro_length: DEFAULT_MACRO_LENGTH, name: format!("ptsp:{name}"), map_name })
     }
 
     /// Parses `text` as a map (`file` names it in errors) and builds the game named after `name`.
@@ -115,12 +134,20 @@ impl PtspGame {
         PtspGame::new(PtspMap::parse(text, file)?, name)
     }
 
-    /// The same game (sharing the definition) with macro-actions of `ticks` physics ticks.
+    /// The same game (sharing the definition) with macro-actions of `ticks` physics ticks, named
+    /// `ptsp:<map>@<ticks>` (plain `ptsp:<map>` for the default length), so results keep lengths apart.
     pub fn with_macro_length(&self, ticks: u32) -> Result<PtspGame, PtspError> {
-        if ticks == 0 {
-            return Err(PtspError::Invalid("macro-action length must be at least 1 tick".into()));
+        if ticks == 0 || ticks > MAX_MACRO_LENGTH {
+            return Err(PtspError::Invalid(format!(
+                "macro-action length {ticks} is outside 1 to {MAX_MACRO_LENGTH} ticks"
+            )));
         }
-        Ok(PtspGame { def: self.def.clone(), macro_length: ticks, name: self.name.clone() })
+        let name = if ticks == DEFAULT_MACRO_LENGTH {
+            format!("ptsp:{}", self.map_name)
+        } else {
+            format!("ptsp:{}@{ticks}", self.map_name)
+        };
+        Ok(PtspGame { def: self.def.clone(), macro_length: ticks, name, map_name: self.map_name.clone() })
     }
 
     /// Ticks per macro-action.

@@ -39,7 +39,7 @@ pub mod view;
 
 pub use error::PtspError;
 pub use evaluator::RouteEvaluator;
-pub use game::{DEFAULT_MACRO_LENGTH, PtspGame};
+pub use game::{DEFAULT_MACRO_LENGTH, PtspGame, parse_game_spec};
 pub use generator::{GeneratorConfig, generate, unreachable_waypoints};
 pub use map::PtspMap;
 pub use physics::{ACTION_NAMES, PtspState};
@@ -67,11 +67,13 @@ pub fn bundled_map(name: &str) -> Option<&'static str> {
     BUNDLED_MAPS.iter().find(|(n, _)| *n == name).map(|(_, t)| *t)
 }
 
-/// The game on bundled map `name`, named `ptsp:<name>`, with the default macro-action length.
-pub fn bundled_game(name: &str) -> Result<PtspGame, PtspError> {
+/// The game on a bundled map: `spec` is `MAP` (macro-actions of [`DEFAULT_MACRO_LENGTH`] ticks, game
+/// name `ptsp:MAP`) or `MAP@TICKS` (game name `ptsp:MAP@TICKS`), as in `rhea play --game ptsp:open@10`.
+pub fn bundled_game(spec: &str) -> Result<PtspGame, PtspError> {
+    let (name, ticks) = parse_game_spec(spec)?;
     let Some(text) = bundled_map(name) else {
         let names: Vec<&str> = BUNDLED_MAPS.iter().map(|(n, _)| *n).collect();
         return Err(PtspError::Invalid(format!("no bundled map `{name}`; bundled maps: {}", names.join(", "))));
     };
-    PtspGame::from_text(text, &format!("{name}.map"), name)
+    PtspGame::from_text(text, &format!("{name}.map"), name)?.with_macro_length(ticks)
 }

@@ -26,7 +26,13 @@ fn rhea_with_macro_actions_collects_every_waypoint_of_the_open_map() {
     assert_eq!(r.score, 10.0);
     assert!(r.ticks < 2000, "{} ticks", r.ticks);
     assert!(r.fm_calls <= 300 * r.decisions);
-    assert_eq!(r.ticks, 15 * r.decisions - 15 + (r.ticks - 15 * (r.decisions - 1)), "one decision per macro-action");
+    // One decision per macro-action of 15 ticks (the last one cut short by the win).
+    assert!(
+        r.ticks <= 15 * r.decisions && r.ticks > 15 * (r.decisions - 1),
+        "{} ticks, {} decisions",
+        r.ticks,
+        r.decisions
+    );
 }
 
 #[test]

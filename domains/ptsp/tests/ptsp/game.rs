@@ -142,3 +142,18 @@ fn the_svg_shows_the_map_the_route_and_the_flight() {
     assert!(line.starts_with("ptsp:open: "), "{line}");
     assert!(line.contains("/10 waypoints, 300 ticks"), "{line}");
 }
+
+#[test]
+fn game_specs_carry_the_macro_length_into_the_name() {
+    assert_eq!(rhea_ptsp::parse_game_spec("open"), Ok(("open", 15)));
+    assert_eq!(rhea_ptsp::parse_game_spec("open@5"), Ok(("open", 5)));
+    for bad in ["open@", "open@0", "open@x", "@5", "open@1001"] {
+        assert!(rhea_ptsp::parse_game_spec(bad).is_err(), "{bad}");
+    }
+    let g = bundled_game("open@10").unwrap();
+    assert_eq!((g.name(), g.macro_length()), ("ptsp:open@10", 10));
+    assert_eq!(g.with_macro_length(15).unwrap().name(), "ptsp:open");
+    assert_eq!(bundled_game("open").unwrap().name(), "ptsp:open");
+    let e = bundled_game("nowhere").unwrap_err().to_string();
+    assert!(e.contains("no bundled map `nowhere`") && e.contains("open, scatter"), "{e}");
+}
