@@ -1,4 +1,37 @@
-//! A GVGAI-compatible VGDL engine (work in progress: see the VGDL issue).
+//! A GVGAI-compatible VGDL engine with a fast, flat forward model.
+//!
+//! * [`parse_game`] and [`parse_level`] read GVGAI's VGDL and level text into a [`GameAst`] and a [`LevelText`].
+//! * [`VgdlGame::new`] (or [`VgdlGame::from_sources`]) compiles them into an immutable [`GameDef`] shared behind
+//!   an `Arc`, and builds the initial [`State`]. [`VgdlGame`] implements [`rhea_core::Game`].
+//! * [`State`] is flat: sprites are plain structs in one vector, indexed per type; copying a warm state
+//!   allocates nothing.
+//! * The engine follows GVGAI's tick order, physics and effects, drawing randomness from the caller's RNG at
+//!   the same points as the Java engine, so a game seeded with [`JavaRandom::new`] replays GVGAI exactly.
+//! * [`Tracer`] writes the per-tick JSON lines of GVGAI's reference recordings.
+//! * The `simple-state` evaluator (GVGAI's `SimpleStateHeuristic`) is registered with `rhea_core`'s registry.
+//!
+//! The crate does no file IO and never panics on bad input: every problem in a game or level is a
+//! [`VgdlError`] located at `file:line:col`.
+//!
+//! ```
+//! use rhea_core::Game;
+//! use rhea_vgdl::{JavaRandom, VgdlGame};
+//!
+//! let game = VgdlGame::from_sources(
+//!     "BasicGame\n  SpriteSet\n    goal > Immovable\n  InteractionSet\n    avatar wall > stepBack\n    goal avatar > killSprite scoreChange=1\n  LevelMapping\n    g > goal\n  TerminationSet\n    SpriteCounter stype=goal limit=0 win=True\n",
+//!     "tiny.txt",
+//!     "wwwww\nwA gw\nwwwww\n",
+//!     "tiny_lvl0.txt",
+//! )
+//! .unwrap();
+//! let mut rng = JavaRandom::new(1);
+//! let mut state = game.initial_state(&mut rng);
+//! let right = game.legal_actions(&state)[1];
+//! game.advance(&mut state, right, &mut rng);
+//! game.advance(&mut state, right, &mut rng);
+//! assert!(game.is_over(&state));
+//! assert_eq!(game.score(&state), 1.0);
+//! ```
 #![deny(missing_docs)]
 
 // VGDL front-end (parsing, levels, Java RNG, action files): owned by the front-end engineer.
@@ -15,3 +48,25 @@ pub use error::VgdlError;
 pub use java_random::{JavaDraws, JavaRandom};
 pub use level::{LevelText, parse_level};
 pub use parse::parse_game;
+
+// Engine.
+pub mod classes;
+pub mod def;
+pub mod effects;
+mod engine;
+pub mod game;
+pub mod heuristic;
+pub mod state;
+pub mod trace;
+pub mod values;
+
+pub use classes::SpriteClass;
+pub use def::GameDef;
+pub use game::{Category, Observed, SpriteView, VgdlGame, actions};
+pub use heuristic::SimpleState;
+pub use state::{Sprite, State, Winner};
+pub use trace::Tracer;
+pub use values::Dir;
+
+/// Where the project's own versions of the 20 games live (`<game>.txt`, `<game>_lvl<N>.txt`).
+pub const BUNDLED_GAMES_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/games");

@@ -1,0 +1,162 @@
+//! The sprite classes the engine implements, with the parameters each accepts and GVGAI's defaults.
+
+/// A GVGAI sprite class (`ontology/sprites/...`, `ontology/avatar/...`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SpriteClass {
+    /// Static scenery.
+    Immovable,
+    /// Moves only when pushed.
+    Passive,
+    /// An Immovable portal (counted in the portal observations).
+    Door,
+    /// A collectible whose type id is the resource id.
+    Resource,
+    /// Dies when its age passes `limit`.
+    Flicker,
+    /// An oriented Flicker with speed 0.
+    OrientedFlicker,
+    /// Moves along its orientation.
+    Missile,
+    /// Moves in a random direction, repeating it `cons` times.
+    RandomNPC,
+    /// Moves towards the nearest `stype` sprite.
+    Chaser,
+    /// Moves away from the nearest `stype` sprite.
+    Fleeing,
+    /// Spawns `stype` with probability `prob` every `cooldown` ticks.
+    SpawnPoint,
+    /// A SpawnPoint that moves like a missile.
+    Bomber,
+    /// A SpawnPoint that moves randomly.
+    RandomBomber,
+    /// A static teleport entrance whose exit type is `stype`.
+    Portal,
+    /// The four-direction avatar.
+    MovingAvatar,
+    /// A MovingAvatar that turns before it moves.
+    OrientedAvatar,
+    /// A MovingAvatar restricted to left and right.
+    HorizontalAvatar,
+    /// An OrientedAvatar that shoots `stype` ahead on USE.
+    ShootAvatar,
+    /// A left/right avatar that spawns `stype` on its own cell on USE.
+    FlakAvatar,
+}
+
+/// Parameters every sprite accepts. Drawing-only keys are accepted and ignored by the engine.
+pub const COMMON_PARAMS: &[&str] = &[
+    "img",
+    "orientedImg",
+    "color",
+    "shrinkfactor",
+    "autotiling",
+    "randomtiling",
+    "frameRate",
+    "draw_arrow",
+    "invisible",
+    "hidden",
+    "rotation",
+    "speed",
+    "cooldown",
+    "orientation",
+    "is_static",
+    "only_active",
+    "stationary",
+    "singleton",
+    "portal",
+    "is_npc",
+    "rotateInPlace",
+    "healthPoints",
+    "maxHealthPoints",
+    "limitHealthPoints",
+    "timeToLive",
+    "is_oriented",
+    "solid",
+    "mass",
+    "physicstype",
+];
+
+impl SpriteClass {
+    /// Every supported class with its VGDL name.
+    pub const ALL: &'static [(&'static str, SpriteClass)] = &[
+        ("Immovable", SpriteClass::Immovable),
+        ("Passive", SpriteClass::Passive),
+        ("Door", SpriteClass::Door),
+        ("Resource", SpriteClass::Resource),
+        ("Flicker", SpriteClass::Flicker),
+        ("OrientedFlicker", SpriteClass::OrientedFlicker),
+        ("Missile", SpriteClass::Missile),
+        ("RandomNPC", SpriteClass::RandomNPC),
+        ("Chaser", SpriteClass::Chaser),
+        ("Fleeing", SpriteClass::Fleeing),
+        ("SpawnPoint", SpriteClass::SpawnPoint),
+        ("Bomber", SpriteClass::Bomber),
+        ("RandomBomber", SpriteClass::RandomBomber),
+        ("Portal", SpriteClass::Portal),
+        ("MovingAvatar", SpriteClass::MovingAvatar),
+        ("OrientedAvatar", SpriteClass::OrientedAvatar),
+        ("HorizontalAvatar", SpriteClass::HorizontalAvatar),
+        ("ShootAvatar", SpriteClass::ShootAvatar),
+        ("FlakAvatar", SpriteClass::FlakAvatar),
+    ];
+
+    /// The class called `name` in VGDL.
+    pub fn by_name(name: &str) -> Option<SpriteClass> {
+        SpriteClass::ALL.iter().find(|(n, _)| *n == name).map(|(_, c)| *c)
+    }
+
+    /// The VGDL name of the class.
+    pub fn name(self) -> &'static str {
+        SpriteClass::ALL.iter().find(|(_, c)| *c == self).map(|(n, _)| *n).unwrap_or("?")
+    }
+
+    /// The class-specific parameters, on top of [`COMMON_PARAMS`].
+    pub fn own_params(self) -> &'static [&'static str] {
+        use SpriteClass::*;
+        match self {
+            Immovable | Passive | Door | Missile | MovingAvatar | OrientedAvatar | HorizontalAvatar => &[],
+            Resource => &["value", "limit"],
+            Flicker | OrientedFlicker => &["limit"],
+            RandomNPC => &["cons"],
+            Chaser | Fleeing => &["cons", "stype", "fleeing", "maxDistance"],
+            SpawnPoint | Bomber | RandomBomber => &["prob", "total", "stype", "spawnorientation"],
+            Portal => &["stype"],
+            ShootAvatar => &["stype", "ammo"],
+            FlakAvatar => &["stype", "ammo", "minAmmo", "ammoCost"],
+        }
+    }
+
+    /// Whether the class is an avatar (a GVGAI `MovingAvatar` subclass).
+    pub fn is_avatar(self) -> bool {
+        use SpriteClass::*;
+        matches!(self, MovingAvatar | OrientedAvatar | HorizontalAvatar | ShootAvatar | FlakAvatar)
+    }
+
+    /// The default colour GVGAI's `loadDefaults` gives the class (`None`: a random colour).
+    pub fn default_color(self) -> Option<[u8; 3]> {
+        use SpriteClass::*;
+        match self {
+            Immovable | Door => Some([90, 90, 90]),
+            Passive | Flicker | OrientedFlicker => Some([200, 0, 0]),
+            Resource => Some([255, 255, 0]),
+            SpawnPoint => Some([0, 0, 0]),
+            Bomber | RandomBomber => Some([250, 160, 0]),
+            Portal => Some([0, 0, 200]),
+            MovingAvatar | OrientedAvatar | HorizontalAvatar | ShootAvatar => Some([250, 250, 250]),
+            FlakAvatar => Some([0, 200, 0]),
+            Missile | RandomNPC | Chaser | Fleeing => None,
+        }
+    }
+
+    /// The legal actions GVGAI's `postProcess` gives an avatar of this class (NIL excluded).
+    pub fn avatar_actions(self) -> &'static [u32] {
+        use crate::game::actions::*;
+        use SpriteClass::*;
+        match self {
+            ShootAvatar => &[USE, LEFT, RIGHT, DOWN, UP],
+            FlakAvatar => &[USE, LEFT, RIGHT],
+            HorizontalAvatar => &[LEFT, RIGHT],
+            _ => &[LEFT, RIGHT, DOWN, UP],
+        }
+    }
+}

@@ -1,0 +1,985 @@
+//! One GVGAI game cycle on the flat state: movement (GridPhysics), sprite updates, TIME/EOS/pair effects,
+//! the kill list, terminations and the time limit, in GVGAI's order (`ENGINE-NOTES.md` §4.3-4.5, §4.9).
+//!
+//! Every random draw happens at the point and in the order GVGAI makes it, through [`JavaDraws`], so a game
+//! driven by `JavaRandom::new(seed)` replays the Java engine exactly.
+
+use rand::RngCore;
+
+use crate::classes::SpriteClass;
+use crate::def::{GameDef, MAX_SPRITES, MAX_TIMESTEPS, Props, TermKind};
+use crate::effects::EffectKind;
+use crate::game::actions;
+use crate::java_random::JavaDraws;
+use crate::state::{NO_RES, NONE, Sprite, State, Winner};
+use crate::values::Dir;
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Movement {
+    Still,
+    Rotate,
+    Move,
+}
+
+/// Builds the state after GVGAI's `buildStringLevel` and `prepareGame`: level sprites, the avatar, TIME queue.
+pub(crate) fn initial_state(def: &GameDef) -> State {
+    let ntypes = def.types.len();
+    let mut st = State { avatar: NONE, tick: -1, last_action: -1, type_off: vec![0; ntypes + 1], ..State::default() };
+    st.sprites.reserve(def.level_sprites.len() * 2 + 64);
+    let mut avatars_seen = 0usize;
+    for &(ty, x, y) in &def.level_sprites {
+        if let Some(i) = add_sprite(def, &mut st, ty, x as f64, y as f64, false) {
+            let is_av = def.types[ty as usize].class.is_some_and(|c| c.is_avatar());
+            if is_av {
+                avatars_seen += 1;
+                if avatars_seen > 1 {
+                    // GVGAI removes avatars beyond the number of players from their groups.
+                    st.sprites[i as usize].set(Sprite::KILLED, true);
+                }
+            }
+        }
+    }
+    if avatars_seen > 1 {
+        // GVGAI does not decrement num_sprites for these.
+        st.sprites.retain(|s| !s.has(Sprite::KILLED));
+        st.rebuild_order(ntypes);
+    }
+    // createAvatars: collect avatars scanning the sprite order from the end down to index 1, reverse, take
+    // the first: the last avatar of the lowest-index type (> 0) that has any.
+    let mut found = NONE;
+    for idx in 1..def.sprite_order.len() {
+        let t = def.sprite_order[idx];
+        for &i in st.of_type(t) {
+            if def.types[st.sprites[i as usize].ty as usize].class.is_some_and(|c| c.is_avatar()) {
+                found = i;
+            }
+        }
+        if found != NONE {
+            break;
+        }
+    }
+    st.avatar = found;
+    for (i, te) in def.time_effects.iter().enumerate() {
+        queue_time(&mut st, te.first, i as u16);
+    }
+    st
+}
+
+/// Files a TIME effect into the queue as GVGAI's TreeSet does: before the first entry due at or after it.
+fn queue_time(st: &mut State, next: i32, idx: u16) {
+    let at = st.time_queue.iter().position(|&(n, _)| n >= next).unwrap_or(st.time_queue.len());
+    st.time_queue.insert(at, (next, idx));
+}
+
+#[inline]
+fn props<'a>(def: &'a GameDef, s: &Sprite) -> &'a Props {
+    &def.types[s.ty as usize].props
+}
+
+#[inline]
+fn class_of(def: &GameDef, s: &Sprite) -> Option<SpriteClass> {
+    def.types[s.ty as usize].class
+}
+
+#[inline]
+fn is_avatar_sprite(def: &GameDef, s: &Sprite) -> bool {
+    class_of(def, s).is_some_and(|c| c.is_avatar())
+}
+
+/// GVGAI `getNumSprites`: sprites of `t` and its subtypes.
+fn num_sprites(def: &GameDef, st: &State, t: u16) -> usize {
+    def.types[t as usize].subtypes.iter().map(|&s| st.type_len(s)).sum()
+}
+
+/// GVGAI `addSprite`: refuses beyond the sprite limit or when a singleton (or singleton parent) exists.
+pub(crate) fn add_sprite(def: &GameDef, st: &mut State, ty: u16, x: f64, y: f64, force: bool) -> Option<u32> {
+    if st.num_sprites > MAX_SPRITES {
+        return None;
+    }
+    let td = &def.types[ty as usize];
+    td.class?;
+    if !force {
+        for &t in &td.itypes {
+            if def.types[t as usize].singleton && num_sprites(def, st, t) > 0 {
+                return None;
+            }
+        }
+    }
+    let mut s = td.template;
+    s.x = x as i32;
+    s.y = y as i32;
+    s.lx = s.x;
+    s.ly = s.y;
+    s.id = st.next_id;
+    st.next_id += 1;
+    st.num_sprites += 1;
+    Some(st.push_sprite(s))
+}
+
+/// GVGAI `killSprite`: an avatar not killed by a transform is only disabled.
+fn kill(def: &GameDef, st: &mut State, i: u32, transformed: bool) {
+    let s = &mut st.sprites[i as usize];
+    if !transformed && def.types[s.ty as usize].class.is_some_and(|c| c.is_avatar()) {
+        s.set(Sprite::DISABLED, true);
+    } else {
+        s.set(Sprite::KILLED, true);
+        st.any_killed = true;
+    }
+}
+
+fn update_pos(def: &GameDef, s: &mut Sprite, dir: Dir, speed_px: i32) -> bool {
+    let p = props(def, s);
+    let mut speed = speed_px;
+    if speed == 0 {
+        speed = p.speed as i32;
+        if speed == 0 {
+            return false;
+        }
+    }
+    if p.cooldown <= s.lastmove && (dir.x.abs() + dir.y.abs() != 0.0) {
+        s.x += (dir.x * speed as f64) as i32;
+        s.y += (dir.y * speed as f64) as i32;
+        s.lastmove = 0;
+        return true;
+    }
+    false
+}
+
+fn active_movement(def: &GameDef, s: &mut Sprite, dir: Dir, speed: f64) -> Movement {
+    let p = props(def, s);
+    if p.stationary {
+        return Movement::Still;
+    }
+    let mut speed = speed;
+    if speed == 0.0 {
+        speed = if p.speed <= 0.0 { 1.0 } else { p.speed };
+    }
+    if speed != 0.0 && !dir.is_none() {
+        if p.rotate_in_place && p.is_oriented && s.ori != dir {
+            s.ori = dir;
+            return Movement::Rotate;
+        }
+        if update_pos(def, s, dir, (speed * def.block_size as f64) as i32) {
+            return Movement::Move;
+        }
+    }
+    Movement::Still
+}
+
+fn passive_movement(def: &GameDef, s: &mut Sprite) {
+    if s.has(Sprite::FIRST_TICK) {
+        s.set(Sprite::FIRST_TICK, false);
+        return;
+    }
+    let p = props(def, s);
+    let speed = if p.speed == -1.0 { 1.0 } else { p.speed };
+    if speed != 0.0 && p.is_oriented {
+        let ori = s.ori;
+        update_pos(def, s, ori, (speed * def.block_size as f64) as i32);
+    }
+}
+
+fn update_passive(def: &GameDef, s: &mut Sprite) {
+    let p = props(def, s);
+    if !p.is_static && !p.only_active {
+        passive_movement(def, s);
+    }
+}
+
+/// `VGDLSprite.update`: passive movement, then the time-to-live countdown.
+fn base_update(def: &GameDef, st: &mut State, i: u32) {
+    let s = &mut st.sprites[i as usize];
+    update_passive(def, s);
+    if s.ttl > -1 {
+        if s.ttl > 0 {
+            s.ttl -= 1;
+        } else {
+            kill(def, st, i, false);
+        }
+    }
+}
+
+fn random_move(def: &GameDef, s: &mut Sprite, rng: &mut dyn RngCore) -> Dir {
+    let cons = props(def, s).cons;
+    if s.counter < cons {
+        s.counter += 1;
+        s.prev
+    } else {
+        let d = Dir::BASE[rng.java_next_int(4) as usize];
+        s.prev = d;
+        s.counter = 0;
+        d
+    }
+}
+
+#[inline]
+fn manhattan(ax: i32, ay: i32, bx: i32, by: i32) -> f64 {
+    ((ay - by).abs() + (ax - bx).abs()) as f64
+}
+
+fn chaser_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore) {
+    update_passive(def, &mut st.sprites[i as usize]);
+    let me = st.sprites[i as usize];
+    let p = props(def, &me);
+    let Some(target) = p.itype else { return };
+    // closestTargets: the target type's own group, or its subtypes' groups when it is empty.
+    let mut targets = std::mem::take(&mut st.scratch_targets);
+    targets.clear();
+    let mut best = f64::MAX;
+    let mut consider = |st: &State, j: u32, targets: &mut Vec<u32>| {
+        let s = &st.sprites[j as usize];
+        let d = manhattan(me.x, me.y, s.x, s.y);
+        if d < best {
+            best = d;
+            targets.clear();
+            targets.push(j);
+        } else if d == best {
+            targets.push(j);
+        }
+    };
+    if st.type_len(target) > 0 {
+        for &j in st.of_type(target) {
+            consider(st, j, &mut targets);
+        }
+    } else {
+        for &sub in &def.types[target as usize].subtypes {
+            for &j in st.of_type(sub) {
+                consider(st, j, &mut targets);
+            }
+        }
+    }
+    let mut dirs = std::mem::take(&mut st.scratch_dirs);
+    dirs.clear();
+    for &j in &targets {
+        let t = &st.sprites[j as usize];
+        let dist = manhattan(me.x, me.y, t.x, t.y);
+        if p.max_distance != -1.0 && dist > p.max_distance as f32 as f64 {
+            continue;
+        }
+        for d in Dir::BASE {
+            let nd = manhattan(me.x + d.x as i32, me.y + d.y as i32, t.x, t.y);
+            if (p.fleeing && dist < nd) || (!p.fleeing && dist > nd) {
+                dirs.push(d);
+            }
+        }
+    }
+    let s = &mut st.sprites[i as usize];
+    let act =
+        if dirs.is_empty() { random_move(def, s, rng) } else { dirs[rng.java_next_int(dirs.len() as i32) as usize] };
+    let speed = props(def, s).speed;
+    active_movement(def, s, act, speed);
+    st.scratch_targets = targets;
+    st.scratch_dirs = dirs;
+}
+
+fn spawn_point_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore) {
+    let tick = st.tick;
+    {
+        let s = &mut st.sprites[i as usize];
+        if s.start == -1 {
+            s.start = tick;
+        }
+    }
+    let roll = rng.java_next_float();
+    let s = st.sprites[i as usize];
+    let p = props(def, &s);
+    if (s.start + tick) % p.cooldown == 0
+        && (roll as f64) < p.prob
+        && let Some(t) = p.itype
+        && let Some(n) = add_sprite(def, st, t, s.x as f64, s.y as f64, false)
+    {
+        st.sprites[i as usize].counter += 1;
+        let ns = &mut st.sprites[n as usize];
+        if !p.spawn_orientation.is_none() {
+            ns.ori = p.spawn_orientation;
+        } else if ns.ori.is_none() {
+            ns.ori = s.ori;
+        }
+    }
+    base_update(def, st, i);
+    let s = &st.sprites[i as usize];
+    if p.total > 0 && s.counter >= p.total {
+        kill(def, st, i, false);
+    }
+}
+
+fn update_sprite(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore) {
+    let Some(class) = class_of(def, &st.sprites[i as usize]) else { return };
+    use SpriteClass::*;
+    match class {
+        Immovable | Passive | Door | Resource | Missile | Portal => base_update(def, st, i),
+        Flicker | OrientedFlicker => {
+            base_update(def, st, i);
+            let limit = props(def, &st.sprites[i as usize]).limit;
+            if st.sprites[i as usize].age > limit {
+                kill(def, st, i, false);
+            }
+            st.sprites[i as usize].age += 1;
+        }
+        RandomNPC => {
+            let s = &mut st.sprites[i as usize];
+            update_passive(def, s);
+            let d = random_move(def, s, rng);
+            let speed = props(def, s).speed;
+            active_movement(def, s, d, speed);
+        }
+        Chaser | Fleeing => chaser_update(def, st, i, rng),
+        SpawnPoint | Bomber => spawn_point_update(def, st, i, rng),
+        RandomBomber => {
+            let d = Dir::BASE[rng.java_next_int(4) as usize];
+            let s = &mut st.sprites[i as usize];
+            let speed = props(def, s).speed;
+            active_movement(def, s, d, speed);
+            spawn_point_update(def, st, i, rng);
+        }
+        MovingAvatar | OrientedAvatar | HorizontalAvatar | ShootAvatar | FlakAvatar => {}
+    }
+}
+
+fn pre_movement(s: &mut Sprite) {
+    s.lx = s.x;
+    s.ly = s.y;
+    s.lw = s.w;
+    s.lh = s.h;
+    s.lastmove += 1;
+}
+
+fn action_dir(action: u32) -> Dir {
+    match action {
+        actions::UP => Dir::UP,
+        actions::DOWN => Dir::DOWN,
+        actions::LEFT => Dir::LEFT,
+        actions::RIGHT => Dir::RIGHT,
+        _ => Dir::NONE,
+    }
+}
+
+fn modify_resource(def: &GameDef, s: &mut Sprite, res: u16, delta: i32) {
+    let slot = def.resource_slot_of[res as usize];
+    if slot == NO_RES {
+        return;
+    }
+    let next = (s.amount(slot) + delta).max(0);
+    s.res[slot as usize] = next;
+}
+
+fn update_avatar(def: &GameDef, st: &mut State, i: u32, action: u32) {
+    let Some(class) = class_of(def, &st.sprites[i as usize]) else { return };
+    let dir = action_dir(action);
+    let s = &mut st.sprites[i as usize];
+    let speed = props(def, s).speed;
+    let mv = active_movement(def, s, dir, speed);
+    use SpriteClass::*;
+    if matches!(class, OrientedAvatar | ShootAvatar) && mv == Movement::Move {
+        s.ori = s.last_direction().normalised();
+    }
+    if mv != Movement::Still || action != actions::USE {
+        return;
+    }
+    let me = *s;
+    let p = props(def, &me);
+    match class {
+        ShootAvatar => {
+            for (k, &t) in p.shoot_types.iter().enumerate() {
+                let has_ammo = match p.ammo {
+                    Some(a) if k == 0 => {
+                        let slot = def.resource_slot_of[a as usize];
+                        me.res.get(slot as usize).is_some_and(|&v| v != i32::MIN && v > 0)
+                    }
+                    _ => true,
+                };
+                if !has_ammo {
+                    continue;
+                }
+                let d = me.ori.normalised();
+                let x = me.x as f64 + d.x * me.lw as f64;
+                let y = me.y as f64 + d.y * me.lh as f64;
+                if let Some(n) = add_sprite(def, st, t, x, y, false) {
+                    let ns = &mut st.sprites[n as usize];
+                    if props(def, ns).is_oriented {
+                        ns.ori = d;
+                    }
+                    ns.set(Sprite::FROM_AVATAR, true);
+                    if let Some(a) = p.ammo
+                        && k == 0
+                    {
+                        let slot = def.resource_slot_of[a as usize] as usize;
+                        let av = &mut st.sprites[i as usize];
+                        if av.res[slot] != i32::MIN {
+                            av.res[slot] -= 1;
+                        }
+                    }
+                }
+                break;
+            }
+        }
+        FlakAvatar => {
+            let has_ammo = match p.ammo {
+                None => true,
+                Some(a) => {
+                    let v = me.res[def.resource_slot_of[a as usize] as usize];
+                    v != i32::MIN && if p.min_ammo > -1 { v > p.min_ammo } else { v > 0 }
+                }
+            };
+            if has_ammo
+                && let Some(t) = p.itype
+                && let Some(n) = add_sprite(def, st, t, me.x as f64, me.y as f64, false)
+            {
+                st.sprites[n as usize].set(Sprite::FROM_AVATAR, true);
+                if let Some(a) = p.ammo {
+                    let slot = def.resource_slot_of[a as usize] as usize;
+                    let av = &mut st.sprites[i as usize];
+                    if av.res[slot] != i32::MIN {
+                        av.res[slot] -= p.ammo_cost;
+                    }
+                }
+            }
+        }
+        _ => {}
+    }
+}
+
+/// One game cycle with the avatar's `action` (GVGAI `gameCycle`/`ForwardModel.advance`).
+pub(crate) fn step(def: &GameDef, st: &mut State, action: u32, rng: &mut dyn RngCore) {
+    if st.ended {
+        return;
+    }
+    st.tick += 1;
+    // Avatar first.
+    st.last_action = -1;
+    let av = st.avatar;
+    if av != NONE && !st.sprites[av as usize].has(Sprite::DISABLED) {
+        let legal = class_of(def, &st.sprites[av as usize]).map(|c| c.avatar_actions()).unwrap_or(&[]);
+        let applied = if legal.contains(&action) { action } else { actions::NIL };
+        st.last_action = applied as i8;
+        pre_movement(&mut st.sprites[av as usize]);
+        update_avatar(def, st, av, applied);
+    }
+    // Other sprites, reverse draw order, creation order within a type.
+    for oi in (0..def.sprite_order.len()).rev() {
+        let t = def.sprite_order[oi];
+        if def.types[t as usize].inert {
+            continue;
+        }
+        let mut k = 0;
+        while k < st.type_len(t) {
+            let i = st.type_nth(t, k);
+            k += 1;
+            let s = &mut st.sprites[i as usize];
+            if s.has(Sprite::DISABLED) || is_avatar_sprite(def, s) {
+                continue;
+            }
+            pre_movement(s);
+            update_sprite(def, st, i, rng);
+        }
+    }
+    event_handling(def, st, rng);
+    clear_all(def, st);
+    termination_handling(def, st);
+    if st.tick >= MAX_TIMESTEPS {
+        st.ended = true;
+        if st.winner != Winner::Wins {
+            st.winner = Winner::Loses;
+        }
+    }
+}
+
+fn at_edge(def: &GameDef, s: &Sprite) -> bool {
+    let (w, h) = def.screen_size();
+    !(s.x >= 0 && s.y >= 0 && s.x + s.w <= w && s.y + s.h <= h)
+}
+
+fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
+    // TIME effects due now.
+    while let Some(&(next, ti)) = st.time_queue.first() {
+        if next > st.tick {
+            break;
+        }
+        st.time_queue.remove(0);
+        let te = &def.time_effects[ti as usize];
+        let mut exec = false;
+        match te.itype {
+            None => {
+                run_effect(def, st, te.effect, NONE, NONE, rng);
+                st.score += te.score as f64;
+                exec = true;
+            }
+            Some(t) => {
+                for &sub in &def.types[t as usize].subtypes {
+                    let mut k = 0;
+                    while k < st.type_len(sub) {
+                        let i = st.type_nth(sub, k);
+                        k += 1;
+                        let s = &st.sprites[i as usize];
+                        if !s.has(Sprite::KILLED) && !s.has(Sprite::DISABLED) {
+                            run_effect(def, st, te.effect, i, NONE, rng);
+                            st.score += te.score as f64;
+                            exec = true;
+                        }
+                    }
+                }
+            }
+        }
+        if te.repeating {
+            let _ = exec;
+            queue_time(st, st.tick + te.timer, ti);
+        }
+    }
+    // EOS effects (a type listed once per EOS line).
+    for &t in &def.eos_order {
+        for &e in &def.eos_effects[t as usize] {
+            for &sub in &def.types[t as usize].subtypes {
+                let mut k = 0;
+                while k < st.type_len(sub) {
+                    let i = st.type_nth(sub, k);
+                    k += 1;
+                    let s = &st.sprites[i as usize];
+                    if at_edge(def, s) && !s.has(Sprite::KILLED) && !s.has(Sprite::DISABLED) {
+                        let sc = run_effect(def, st, e, i, NONE, rng);
+                        st.score += sc;
+                    }
+                }
+            }
+        }
+    }
+    // Pair effects, grouped by pair in order of first definition.
+    let mut first = std::mem::take(&mut st.scratch_a);
+    let mut second = std::mem::take(&mut st.scratch_b);
+    let mut hits = std::mem::take(&mut st.scratch_hits);
+    for (a, b, efs) in &def.pairs {
+        for &e in efs {
+            first.clear();
+            for &sub in &def.types[*a as usize].subtypes {
+                first.extend_from_slice(st.of_type(sub));
+            }
+            if first.is_empty() {
+                continue;
+            }
+            second.clear();
+            for &sub in &def.types[*b as usize].subtypes {
+                second.extend_from_slice(st.of_type(sub));
+            }
+            if second.is_empty() {
+                continue;
+            }
+            for &s1 in &first {
+                hits.clear();
+                let r1 = st.sprites[s1 as usize];
+                for &s2 in &second {
+                    if s1 != s2 && r1.intersects(&st.sprites[s2 as usize]) {
+                        hits.push(s2);
+                    }
+                }
+                for &s2 in &hits {
+                    let a1 = &st.sprites[s1 as usize];
+                    if !a1.has(Sprite::KILLED) && a1.intersects(&st.sprites[s2 as usize]) {
+                        let sc = run_effect(def, st, e, s1, s2, rng);
+                        st.score += sc;
+                    }
+                }
+            }
+        }
+    }
+    st.scratch_a = first;
+    st.scratch_b = second;
+    st.scratch_hits = hits;
+}
+
+/// Runs one effect on (s1, s2) (`NONE` for EOS/TIME) and returns the score it adds.
+fn run_effect(def: &GameDef, st: &mut State, e: usize, s1: u32, s2: u32, rng: &mut dyn RngCore) -> f64 {
+    let ef = &def.effects[e];
+    let mut score = ef.score;
+    let apply = execute(def, st, &ef.kind, ef.prob, s1, s2, &mut score, rng);
+    if apply { score as f64 } else { 0.0 }
+}
+
+fn transform_into(def: &GameDef, st: &mut State, n: Option<u32>, s1: u32, s2: u32, kill_second: bool, force: bool) {
+    let Some(n) = n else { return };
+    let old = st.sprites[s1 as usize];
+    {
+        let new_oriented = props(def, &st.sprites[n as usize]).is_oriented;
+        let old_oriented = props(def, &old).is_oriented;
+        let ns = &mut st.sprites[n as usize];
+        if force || (new_oriented && old_oriented && ns.ori.is_none()) {
+            ns.ori = old.ori;
+        }
+        ns.lx = old.lx;
+        ns.ly = old.ly;
+        ns.lw = old.lw;
+        ns.lh = old.lh;
+    }
+    for (slot, &res) in def.resource_slots.iter().enumerate() {
+        if old.res[slot] != i32::MIN {
+            modify_resource(def, &mut st.sprites[n as usize], res, old.res[slot]);
+        }
+    }
+    let mut transformed = true;
+    if is_avatar_sprite(def, &old) {
+        if is_avatar_sprite(def, &st.sprites[n as usize]) {
+            st.avatar = n;
+        } else {
+            transformed = false;
+        }
+    }
+    st.sprites[n as usize].hp = old.hp;
+    kill(def, st, s1, transformed);
+    if kill_second && s2 != NONE {
+        kill(def, st, s2, true);
+    }
+}
+
+fn pixel_perfect(a: &Sprite, b: &Sprite) -> (i32, i32, i32, i32) {
+    let v = Dir {
+        x: (a.x as f64 + a.w as f64 / 2.0) - (a.lx as f64 + a.lw as f64 / 2.0),
+        y: (a.y as f64 + a.h as f64 / 2.0) - (a.ly as f64 + a.lh as f64 / 2.0),
+    }
+    .normalised();
+    if v == Dir::DOWN {
+        let overlay = (a.y + a.h) - b.y;
+        (a.x, a.y - overlay, a.w, a.h)
+    } else if v == Dir::RIGHT {
+        let overlay = (a.x + a.w) - b.x;
+        (a.x - overlay, a.y, a.w, a.h)
+    } else if v == Dir::UP {
+        (a.x, b.y + b.h, a.w, a.h)
+    } else if v == Dir::LEFT {
+        (b.x + b.w, a.y, a.w, a.h)
+    } else {
+        (a.lx, a.ly, a.lw, a.lh)
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn execute(
+    def: &GameDef,
+    st: &mut State,
+    kind: &EffectKind,
+    prob: f64,
+    s1: u32,
+    s2: u32,
+    score: &mut i32,
+    rng: &mut dyn RngCore,
+) -> bool {
+    use EffectKind::*;
+    let needs_two = matches!(
+        kind,
+        KillBoth
+            | BounceForward
+            | ChangeResource { .. }
+            | CollectResource { .. }
+            | KillIfOtherHasMore { .. }
+            | TeleportToExit
+    );
+    let uses_none = matches!(kind, KillAll { .. } | TransformToAll { .. } | UndoAll { .. });
+    // GVGAI logs a warning and does nothing when a sprite is missing (EOS/TIME), still applying the score.
+    if (s1 == NONE && !uses_none) || (needs_two && s2 == NONE) {
+        return true;
+    }
+    match kind {
+        KillSprite => kill(def, st, s1, false),
+        KillBoth => {
+            kill(def, st, s1, false);
+            kill(def, st, s2, false);
+        }
+        KillAll { itype } => {
+            for k in 0..st.type_len(*itype) {
+                let i = st.type_nth(*itype, k);
+                kill(def, st, i, false);
+            }
+        }
+        StepBack { pixel_perfect: pp } => {
+            let a = st.sprites[s1 as usize];
+            let r =
+                if *pp && s2 != NONE { pixel_perfect(&a, &st.sprites[s2 as usize]) } else { (a.lx, a.ly, a.lw, a.lh) };
+            let s = &mut st.sprites[s1 as usize];
+            (s.x, s.y, s.w, s.h) = r;
+        }
+        TransformTo { itype, kill_second, force_orientation } => {
+            let a = st.sprites[s1 as usize];
+            if !a.has(Sprite::DISABLED) {
+                let n = add_sprite(def, st, *itype, a.x as f64, a.y as f64, false);
+                transform_into(def, st, n, s1, s2, *kill_second, *force_orientation);
+            }
+        }
+        TransformToAll { itype, itype_to, kill_second, force_orientation } => {
+            let mut k = 0;
+            while k < st.type_len(*itype) {
+                let i = st.type_nth(*itype, k);
+                k += 1;
+                let a = st.sprites[i as usize];
+                let n = add_sprite(def, st, *itype_to, a.x as f64, a.y as f64, true);
+                transform_into(def, st, n, i, s2, *kill_second, *force_orientation);
+            }
+        }
+        TurnAround => {
+            let s = &mut st.sprites[s1 as usize];
+            (s.x, s.y, s.w, s.h) = (s.lx, s.ly, s.lw, s.lh);
+            let p = props(def, s);
+            s.lastmove = p.cooldown;
+            active_movement(def, s, Dir::DOWN, p.speed);
+            s.lastmove = p.cooldown;
+            active_movement(def, s, Dir::DOWN, p.speed);
+            s.ori = Dir { x: -s.ori.x, y: -s.ori.y };
+        }
+        ReverseDirection => {
+            let s = &mut st.sprites[s1 as usize];
+            s.ori = Dir { x: -s.ori.x, y: -s.ori.y };
+        }
+        FlipDirection => {
+            st.sprites[s1 as usize].ori = Dir::BASE[rng.java_next_int(4) as usize];
+        }
+        WrapAround { offset } => {
+            let (sw, sh) = def.screen_size();
+            let s = &mut st.sprites[s1 as usize];
+            if s.ori.x > 0.0 {
+                s.x = (offset * s.w as f64) as i32;
+            } else if s.ori.x < 0.0 {
+                s.x = (sw as f64 - s.w as f64 * (1.0 + offset)) as i32;
+            } else if s.ori.y > 0.0 {
+                s.y = (offset * s.h as f64) as i32;
+            } else if s.ori.y < 0.0 {
+                s.y = (sh as f64 - s.h as f64 * (1.0 + offset)) as i32;
+            }
+            s.lastmove = 0;
+        }
+        UndoAll { not_types } => {
+            for &t in &def.sprite_order {
+                if not_types.contains(&t) {
+                    continue;
+                }
+                for k in 0..st.type_len(t) {
+                    let i = st.type_nth(t, k);
+                    let s = &mut st.sprites[i as usize];
+                    (s.x, s.y, s.w, s.h) = (s.lx, s.ly, s.lw, s.lh);
+                }
+            }
+        }
+        BounceForward => {
+            let b = st.sprites[s2 as usize];
+            let ld = b.last_direction();
+            let mut d = ld.normalised();
+            if ld.x * b.ori.x < 0.0 {
+                d.x = -d.x;
+            }
+            if ld.y * b.ori.y < 0.0 {
+                d.y = -d.y;
+            }
+            let speed = props(def, &b).speed;
+            let s = &mut st.sprites[s1 as usize];
+            active_movement(def, s, d, speed);
+            s.ori = d;
+        }
+        ChangeResource { resource, value, kill_resource } => {
+            let slot = def.resource_slot_of[*resource as usize];
+            let n = st.sprites[s1 as usize].amount(slot);
+            if n + value > def.resource_limit[*resource as usize] {
+                return false;
+            }
+            modify_resource(def, &mut st.sprites[s1 as usize], *resource, *value);
+            if *kill_resource {
+                kill(def, st, s2, true);
+            }
+        }
+        CollectResource { kill_resource } => {
+            let a = st.sprites[s1 as usize];
+            let p = props(def, &a);
+            if !p.is_resource {
+                return true;
+            }
+            let rt = a.ty;
+            let slot = def.resource_slot_of[rt as usize];
+            let n = st.sprites[s2 as usize].amount(slot);
+            let lim = def.resource_limit[rt as usize];
+            if n >= lim {
+                return false;
+            }
+            let topup = p.value.min(lim - n);
+            modify_resource(def, &mut st.sprites[s2 as usize], rt, topup);
+            if *kill_resource {
+                kill(def, st, s1, true);
+            }
+        }
+        KillIfOtherHasMore { resource, limit, subtract } => {
+            let slot = def.resource_slot_of[*resource as usize];
+            if st.sprites[s2 as usize].amount(slot) < *limit {
+                return false;
+            }
+            kill(def, st, s1, false);
+            if *subtract {
+                modify_resource(def, &mut st.sprites[s2 as usize], *resource, -*limit);
+            }
+        }
+        KillIfHasMore { resource, limit } => {
+            let slot = def.resource_slot_of[*resource as usize];
+            if st.sprites[s1 as usize].amount(slot) < *limit {
+                return false;
+            }
+            kill(def, st, s1, false);
+        }
+        KillIfHasLess { resource, limit } => {
+            let slot = def.resource_slot_of[*resource as usize];
+            if st.sprites[s1 as usize].amount(slot) > *limit {
+                return false;
+            }
+            kill(def, st, s1, false);
+        }
+        SpawnIfHasMore { resource, limit, itype, spend } => {
+            if rng.java_next_double() >= prob {
+                return false;
+            }
+            let slot = def.resource_slot_of[*resource as usize];
+            let a = st.sprites[s1 as usize];
+            if a.amount(slot) < *limit {
+                return false;
+            }
+            add_sprite(def, st, *itype, a.x as f64, a.y as f64, false);
+            modify_resource(def, &mut st.sprites[s1 as usize], *resource, -*spend);
+        }
+        AddHealthPoints { value, kill_second } => {
+            let s = &mut st.sprites[s1 as usize];
+            let lim = def.types[s.ty as usize].props.limit_hp;
+            if s.hp + value >= lim {
+                return false;
+            }
+            s.hp += value;
+            if s.hp > s.max_hp {
+                s.max_hp = s.hp;
+            }
+            if *kill_second && s2 != NONE {
+                kill(def, st, s2, false);
+            }
+        }
+        AddHealthPointsToMax { value, kill_second } => {
+            let s = &mut st.sprites[s1 as usize];
+            let lim = def.types[s.ty as usize].props.limit_hp;
+            s.hp = if s.hp + value < lim { s.hp + value } else { lim };
+            if s.hp > s.max_hp {
+                s.max_hp = s.hp;
+            }
+            if *kill_second && s2 != NONE {
+                kill(def, st, s2, false);
+            }
+        }
+        SubtractHealthPoints { value, itype, limit, score_if_killed } => {
+            let mut target = s1;
+            if let Some(t) = itype {
+                for &sub in &def.types[*t as usize].subtypes {
+                    if st.type_len(sub) > 0 {
+                        target = st.type_nth(sub, 0);
+                    }
+                }
+            }
+            if target == NONE {
+                return true;
+            }
+            let s = &mut st.sprites[target as usize];
+            s.hp -= value;
+            if s.hp <= *limit {
+                kill(def, st, target, false);
+                *score = *score_if_killed;
+            }
+        }
+        TeleportToExit => {
+            let b = st.sprites[s2 as usize];
+            let pb = props(def, &b);
+            let has_itype = matches!(
+                class_of(def, &b),
+                Some(
+                    SpriteClass::Portal
+                        | SpriteClass::SpawnPoint
+                        | SpriteClass::Bomber
+                        | SpriteClass::RandomBomber
+                        | SpriteClass::Chaser
+                        | SpriteClass::Fleeing
+                        | SpriteClass::FlakAvatar
+                )
+            );
+            let Some(dest) = pb.itype.filter(|_| has_itype) else { return true };
+            let n = st.type_len(dest);
+            if n > 0 {
+                let j = st.type_nth(dest, rng.java_next_int(n as i32) as usize);
+                let d = st.sprites[j as usize];
+                let d_oriented = props(def, &d).is_oriented;
+                let s = &mut st.sprites[s1 as usize];
+                (s.x, s.y, s.w, s.h) = (d.x, d.y, d.w, d.h);
+                s.lastmove = 0;
+                if d_oriented {
+                    s.ori = d.ori;
+                }
+            } else {
+                kill(def, st, s1, false);
+            }
+        }
+        CloneSprite => {
+            let a = st.sprites[s1 as usize];
+            add_sprite(def, st, a.ty, a.x as f64, a.y as f64, false);
+        }
+        Spawn { itype } => {
+            if rng.java_next_double() >= prob {
+                return true;
+            }
+            let a = st.sprites[s1 as usize];
+            add_sprite(def, st, *itype, a.x as f64, a.y as f64, false);
+        }
+    }
+    true
+}
+
+fn clear_all(def: &GameDef, st: &mut State) {
+    if !st.any_killed {
+        return;
+    }
+    st.any_killed = false;
+    let mut w = 0usize;
+    let mut avatar = NONE;
+    for r in 0..st.sprites.len() {
+        let s = st.sprites[r];
+        if s.has(Sprite::KILLED) {
+            st.num_sprites -= 1;
+            continue;
+        }
+        if r as u32 == st.avatar {
+            avatar = w as u32;
+        }
+        st.sprites[w] = s;
+        w += 1;
+    }
+    st.sprites.truncate(w);
+    st.avatar = avatar;
+    st.rebuild_order(def.types.len());
+}
+
+/// Live (not disabled) sprites of `t` and its subtypes, as GVGAI's SpriteCounter counts them.
+pub(crate) fn live_count(def: &GameDef, st: &State, t: u16) -> i32 {
+    let mut n = 0;
+    for &sub in &def.types[t as usize].subtypes {
+        for &i in st.of_type(sub) {
+            if !st.sprites[i as usize].has(Sprite::DISABLED) {
+                n += 1;
+            }
+        }
+    }
+    n
+}
+
+fn termination_handling(def: &GameDef, st: &mut State) {
+    for term in &def.terminations {
+        if st.ended {
+            break;
+        }
+        let done = match &term.kind {
+            TermKind::SpriteCounter { itype } => live_count(def, st, *itype) <= term.limit,
+            TermKind::MultiSpriteCounter { itypes, min } => {
+                let n: i32 = itypes.iter().map(|&t| live_count(def, st, t)).sum();
+                n == term.limit || (*min && n > term.limit)
+            }
+            TermKind::Timeout => st.tick >= term.limit,
+        };
+        if done {
+            st.ended = true;
+            if st.avatar != NONE {
+                st.winner = if term.win { Winner::Wins } else { Winner::Loses };
+            }
+        }
+    }
+}

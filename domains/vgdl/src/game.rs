@@ -1,0 +1,333 @@
+//! [`VgdlGame`]: the forward model over a compiled game and level, implementing [`rhea_core::Game`].
+
+use std::sync::Arc;
+
+use rand::RngCore;
+use rhea_core::{Action, Game, Outcome};
+
+use crate::ast::GameAst;
+use crate::classes::SpriteClass;
+use crate::def::GameDef;
+use crate::engine;
+use crate::error::VgdlError;
+use crate::level::{LevelText, parse_level};
+use crate::parse::parse_game;
+use crate::state::{NONE, Sprite, State, Winner};
+use crate::values::Dir;
+
+/// Action codes (GVGAI `Types.ACTIONS` order) and their names.
+pub mod actions {
+    /// `ACTION_NIL`.
+    pub const NIL: u32 = 0;
+    /// `ACTION_UP`.
+    pub const UP: u32 = 1;
+    /// `ACTION_LEFT`.
+    pub const LEFT: u32 = 2;
+    /// `ACTION_DOWN`.
+    pub const DOWN: u32 = 3;
+    /// `ACTION_RIGHT`.
+    pub const RIGHT: u32 = 4;
+    /// `ACTION_USE`.
+    pub const USE: u32 = 5;
+    /// Display names, indexed by code.
+    pub const NAMES: [&str; 6] =
+        ["ACTION_NIL", "ACTION_UP", "ACTION_LEFT", "ACTION_DOWN", "ACTION_RIGHT", "ACTION_USE"];
+
+    /// The code of an `ACTION_*` name.
+    pub fn by_name(name: &str) -> Option<u32> {
+        NAMES.iter().position(|n| *n == name).map(|i| i as u32)
+    }
+}
+
+/// A VGDL game on one level: the shared definition plus the built initial state. Cloning is two `Arc` bumps.
+#[derive(Clone, Debug)]
+pub struct VgdlGame {
+    def: Arc<GameDef>,
+    initial: Arc<State>,
+    name: String,
+}
+
+/// One live sprite as the renderer sees it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SpriteView {
+    /// Type id (index into [`VgdlGame::type_names`]).
+    pub type_id: u16,
+    /// Left edge, pixels.
+    pub x: i32,
+    /// Top edge, pixels.
+    pub y: i32,
+    /// Width, pixels.
+    pub w: i32,
+    /// Height, pixels.
+    pub h: i32,
+}
+
+/// A sprite in one of GVGAI's observation categories, with its squared distance to a reference point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Observed {
+    /// The sprite's type.
+    pub type_id: u16,
+    /// Its top-left corner.
+    pub x: i32,
+    /// Top edge.
+    pub y: i32,
+    /// Squared pixel distance to the reference (GVGAI `sqDist`).
+    pub sq_dist: f64,
+}
+
+/// GVGAI's observation categories (`Types.TYPE_*`), decided per type as `getSpriteCategory` does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Category {
+    /// An avatar.
+    Avatar,
+    /// A resource.
+    Resource,
+    /// A portal or door.
+    Portal,
+    /// A non-player character.
+    Npc,
+    /// A static sprite.
+    Static,
+    /// Anything else that moves.
+    Movable,
+}
+
+impl VgdlGame {
+    /// Compiles a parsed game and level.
+    pub fn new(ast: &GameAst, level: &LevelText) -> Result<VgdlGame, VgdlError> {
+        let def = GameDef::compile(ast, level)?;
+        let initial = engine::initial_state(&def);
+        let name = ast.file.rsplit('/').next().unwrap_or(&ast.file).trim_end_matches(".txt").to_string();
+        Ok(VgdlGame { def: Arc::new(def), initial: Arc::new(initial), name })
+    }
+
+    /// Parses and compiles a game and a level from their texts (file names are for error messages).
+    pub fn from_sources(
+        game_text: &str,
+        game_file: &str,
+        level_text: &str,
+        level_file: &str,
+    ) -> Result<VgdlGame, VgdlError> {
+        let ast = parse_game(game_text, game_file)?;
+        let level = parse_level(level_text, level_file)?;
+        VgdlGame::new(&ast, &level)
+    }
+
+    /// Renames the game (the name used in logs and results).
+    pub fn with_name(mut self, name: impl Into<String>) -> VgdlGame {
+        self.name = name.into();
+        self
+    }
+
+    /// The compiled definition.
+    pub fn def(&self) -> &GameDef {
+        &self.def
+    }
+
+    /// The state after level building (the trace's `t = -1` line).
+    pub fn initial(&self) -> &State {
+        &self.initial
+    }
+
+    /// Pixels per cell.
+    pub fn block_size(&self) -> i32 {
+        self.def.block_size
+    }
+
+    /// Screen width and height in pixels.
+    pub fn screen_size(&self) -> (i32, i32) {
+        self.def.screen_size()
+    }
+
+    /// Level width and height in cells.
+    pub fn grid_size(&self) -> (usize, usize) {
+        self.def.grid
+    }
+
+    /// Every type name, by type id.
+    pub fn type_names(&self) -> Vec<&str> {
+        self.def.types.iter().map(|t| t.name.as_str()).collect()
+    }
+
+    /// A type's VGDL `color` (GVGAI colour names) or its class default; `None` when GVGAI would pick at random.
+    pub fn type_color(&self, type_id: u16) -> Option<[u8; 3]> {
+        self.def.types.get(type_id as usize).and_then(|t| t.color)
+    }
+
+    /// Whether a type is `invisible=True` (not drawn).
+    pub fn type_invisible(&self, type_id: u16) -> bool {
+        self.def.types.get(type_id as usize).is_some_and(|t| t.invisible)
+    }
+
+    /// GVGAI's observation category of a type.
+    pub fn category(&self, type_id: u16) -> Category {
+        let t = &self.def.types[type_id as usize];
+        let p = &t.props;
+        if t.class.is_some_and(|c| c.is_avatar()) {
+            Category::Avatar
+        } else if p.is_resource {
+            Category::Resource
+        } else if p.portal {
+            Category::Portal
+        } else if p.is_npc {
+            Category::Npc
+        } else if p.is_static {
+            Category::Static
+        } else {
+            Category::Movable
+        }
+    }
+
+    /// Live sprites in draw order (GVGAI `spriteOrder`, creation order within a type), disabled ones left out.
+    pub fn sprites<'a>(&'a self, state: &'a State) -> impl Iterator<Item = SpriteView> + 'a {
+        self.def.sprite_order.iter().flat_map(move |&t| {
+            state.of_type(t).iter().filter_map(move |&i| {
+                let s = &state.sprites[i as usize];
+                (!s.has(Sprite::DISABLED)).then_some(SpriteView { type_id: s.ty, x: s.x, y: s.y, w: s.w, h: s.h })
+            })
+        })
+    }
+
+    /// The avatar's top-left corner in pixels, if there is an avatar.
+    pub fn avatar_position(&self, state: &State) -> Option<(i32, i32)> {
+        state.avatar().map(|a| (a.x, a.y))
+    }
+
+    /// The avatar's orientation.
+    pub fn avatar_orientation(&self, state: &State) -> Option<Dir> {
+        state.avatar().map(|a| a.ori)
+    }
+
+    /// The avatar's hit points.
+    pub fn avatar_health(&self, state: &State) -> Option<i32> {
+        state.avatar().map(|a| a.hp)
+    }
+
+    /// The avatar's type id.
+    pub fn avatar_type(&self, state: &State) -> Option<u16> {
+        state.avatar().map(|a| a.ty)
+    }
+
+    /// Whether the avatar exists and is not disabled (killed).
+    pub fn avatar_alive(&self, state: &State) -> bool {
+        state.avatar().is_some_and(|a| !a.has(Sprite::DISABLED))
+    }
+
+    /// The avatar's resources as (type id, amount), in type-id order, as GVGAI's inventory map holds them.
+    pub fn avatar_resources(&self, state: &State) -> Vec<(u16, i32)> {
+        let Some(a) = state.avatar() else { return Vec::new() };
+        self.def
+            .resource_slots
+            .iter()
+            .enumerate()
+            .filter(|(slot, _)| a.res[*slot] != i32::MIN)
+            .map(|(slot, &t)| (t, a.res[slot]))
+            .collect()
+    }
+
+    /// GVGAI's `getNPCPositions(avatar)` / `getPortalsPositions(avatar)`: one list per visible type of the
+    /// category (type-id order), each sorted by squared distance to the avatar; `None` if no such type is known.
+    ///
+    /// A type is "known" when it has sprites now or at level start (GVGAI remembers every type it has seen).
+    pub fn positions_by_type(&self, state: &State, category: Category) -> Option<Vec<Vec<Observed>>> {
+        let (rx, ry) = state.avatar().map(|a| (a.x as f64, a.y as f64)).unwrap_or((-1.0, -1.0));
+        let mut out = Vec::new();
+        for (t, td) in self.def.types.iter().enumerate() {
+            let t = t as u16;
+            if td.hidden || td.class.is_none() || self.category(t) != category {
+                continue;
+            }
+            if state.type_len(t) == 0 && self.initial.type_len(t) == 0 {
+                continue;
+            }
+            let mut list: Vec<Observed> = state
+                .of_type(t)
+                .iter()
+                .map(|&i| {
+                    let s = &state.sprites[i as usize];
+                    let (dx, dy) = (s.x as f64 - rx, s.y as f64 - ry);
+                    Observed { type_id: t, x: s.x, y: s.y, sq_dist: dx * dx + dy * dy }
+                })
+                .collect();
+            list.sort_by(|a, b| a.sq_dist.total_cmp(&b.sq_dist));
+            out.push(list);
+        }
+        if out.is_empty() { None } else { Some(out) }
+    }
+
+    fn avatar_class(&self, state: &State) -> SpriteClass {
+        match state.avatar() {
+            Some(a) => self.def.types[a.ty as usize].class.unwrap_or(SpriteClass::MovingAvatar),
+            None => SpriteClass::MovingAvatar,
+        }
+    }
+
+    /// The avatar's win state.
+    pub fn winner(&self, state: &State) -> Winner {
+        state.winner
+    }
+
+    /// The action applied in the last tick, if the avatar acted.
+    pub fn last_action(&self, state: &State) -> Option<u32> {
+        (state.last_action >= 0).then_some(state.last_action as u32)
+    }
+
+    /// The index of the avatar sprite in [`State::sprites`], if any.
+    pub fn avatar_index(&self, state: &State) -> Option<usize> {
+        (state.avatar != NONE).then_some(state.avatar as usize)
+    }
+}
+
+impl Game for VgdlGame {
+    type State = State;
+
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn initial_state(&self, _rng: &mut dyn RngCore) -> State {
+        (*self.initial).clone()
+    }
+
+    fn legal_actions<'a>(&'a self, state: &'a State) -> &'a [Action] {
+        self.avatar_class(state).avatar_actions()
+    }
+
+    fn nil_action(&self) -> Option<Action> {
+        Some(actions::NIL)
+    }
+
+    fn action_name(&self, action: Action) -> &str {
+        actions::NAMES.get(action as usize).copied().unwrap_or("ACTION_NIL")
+    }
+
+    /// One GVGAI game cycle. An action outside the avatar's list is played as `ACTION_NIL`, as in GVGAI's
+    /// real game loop (its forward model would turn it into key presses instead).
+    fn advance(&self, state: &mut State, action: Action, rng: &mut dyn RngCore) {
+        engine::step(&self.def, state, action, rng);
+    }
+
+    fn is_over(&self, state: &State) -> bool {
+        state.ended
+    }
+
+    fn outcome(&self, state: &State) -> Outcome {
+        match state.winner {
+            Winner::Wins => Outcome::Win,
+            Winner::Loses => Outcome::Loss,
+            Winner::None => Outcome::None,
+        }
+    }
+
+    fn score(&self, state: &State) -> f64 {
+        state.score
+    }
+
+    fn tick(&self, state: &State) -> u64 {
+        (state.tick + 1).max(0) as u64
+    }
+
+    fn final_score(&self, state: &State) -> f64 {
+        if state.winner == Winner::Wins && state.score <= 0.0 { 1.0 } else { state.score }
+    }
+}

@@ -1,0 +1,273 @@
+//! The flat, copyable game state: sprites as plain structs in one vector, per-type index lists, counters.
+//!
+//! Nothing here owns a string, a box or a reference-counted pointer, and [`State::clone_from`] into a warm
+//! state copies vectors into their existing capacity, so copying a state allocates nothing once warm.
+
+use crate::values::Dir;
+
+/// The most distinct resource types a game may use (slots in [`Sprite::res`]).
+pub const MAX_RESOURCES: usize = 8;
+/// Marks a type that is not a resource in `GameDef::resource_slot_of`.
+pub const NO_RES: u8 = u8::MAX;
+/// "No sprite" in index fields.
+pub const NONE: u32 = u32::MAX;
+
+/// One sprite: GVGAI's `VGDLSprite` fields that change during play.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Sprite {
+    /// Its type id.
+    pub ty: u16,
+    /// Bit flags ([`Sprite::DISABLED`], ...).
+    pub flags: u8,
+    /// Rectangle, integer pixels.
+    pub x: i32,
+    /// Top edge.
+    pub y: i32,
+    /// Width.
+    pub w: i32,
+    /// Height.
+    pub h: i32,
+    /// The rectangle at the start of this tick (GVGAI `lastrect`).
+    pub lx: i32,
+    /// Last top edge.
+    pub ly: i32,
+    /// Last width.
+    pub lw: i32,
+    /// Last height.
+    pub lh: i32,
+    /// Orientation.
+    pub ori: Dir,
+    /// RandomNPC's previous random move.
+    pub prev: Dir,
+    /// Ticks since the last move.
+    pub lastmove: i32,
+    /// Hit points.
+    pub hp: i32,
+    /// Highest hit points seen.
+    pub max_hp: i32,
+    /// SpawnPoint spawn count, or RandomNPC repeat counter.
+    pub counter: i32,
+    /// SpawnPoint's first update tick (-1 before it).
+    pub start: i32,
+    /// Flicker's age.
+    pub age: i32,
+    /// Ticks left to live (-1: forever).
+    pub ttl: i32,
+    /// GVGAI's creation id.
+    pub id: u32,
+    /// Resource amounts by slot; `i32::MIN` = not in the inventory map.
+    pub res: [i32; MAX_RESOURCES],
+}
+
+impl Sprite {
+    /// Killed by an avatar-style kill: stays in its group but takes no further part.
+    pub const DISABLED: u8 = 1;
+    /// In the kill list: removed at the end of the tick.
+    pub const KILLED: u8 = 2;
+    /// Has not had its first passive update yet.
+    pub const FIRST_TICK: u8 = 4;
+    /// Spawned by the avatar.
+    pub const FROM_AVATAR: u8 = 8;
+
+    /// Whether a flag is set.
+    #[inline]
+    pub fn has(&self, f: u8) -> bool {
+        self.flags & f != 0
+    }
+
+    /// Sets or clears a flag.
+    #[inline]
+    pub fn set(&mut self, f: u8, on: bool) {
+        if on {
+            self.flags |= f;
+        } else {
+            self.flags &= !f;
+        }
+    }
+
+    /// AWT `Rectangle.intersects` with another sprite: touching edges do not count.
+    #[inline]
+    pub fn intersects(&self, o: &Sprite) -> bool {
+        self.w > 0
+            && self.h > 0
+            && o.w > 0
+            && o.h > 0
+            && self.x < o.x + o.w
+            && o.x < self.x + self.w
+            && self.y < o.y + o.h
+            && o.y < self.y + self.h
+    }
+
+    /// `rect.x - lastrect.x`, `rect.y - lastrect.y` (GVGAI `lastDirection`).
+    #[inline]
+    pub fn last_direction(&self) -> Dir {
+        Dir { x: (self.x - self.lx) as f64, y: (self.y - self.ly) as f64 }
+    }
+
+    /// The amount of a resource slot (0 when absent).
+    #[inline]
+    pub fn amount(&self, slot: u8) -> i32 {
+        match self.res.get(slot as usize) {
+            Some(&v) if v != i32::MIN => v,
+            _ => 0,
+        }
+    }
+}
+
+/// How a game stands.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Winner {
+    /// Still playing (or ended without a winner).
+    #[default]
+    None,
+    /// The player won.
+    Wins,
+    /// The player lost.
+    Loses,
+}
+
+/// The whole per-episode state of a VGDL game.
+#[derive(Debug, Default)]
+pub struct State {
+    /// Sprites in creation order (GVGAI's spriteID order); killed ones are removed at the end of a tick.
+    pub(crate) sprites: Vec<Sprite>,
+    /// Sprite indices grouped by type, creation order within a type.
+    pub(crate) order: Vec<u32>,
+    /// `order[type_off[t]..type_off[t+1]]` are type `t`'s sprites.
+    pub(crate) type_off: Vec<u32>,
+    /// Index of the avatar sprite, or [`NONE`].
+    pub(crate) avatar: u32,
+    /// The avatar's score.
+    pub(crate) score: f64,
+    /// GVGAI's `gameTick` (-1 before the first tick).
+    pub(crate) tick: i32,
+    /// Whether the game has ended.
+    pub(crate) ended: bool,
+    /// The avatar's win state.
+    pub(crate) winner: Winner,
+    /// The action applied in the last tick (index into the action table), or -1 if none was.
+    pub(crate) last_action: i8,
+    /// The next spriteID.
+    pub(crate) next_id: u32,
+    /// GVGAI's `num_sprites` (for the sprite limit).
+    pub(crate) num_sprites: i32,
+    /// Scheduled TIME effects: (next execution tick, index into `GameDef::time_effects`), in queue order.
+    pub(crate) time_queue: Vec<(i32, u16)>,
+    /// Whether a sprite was put on the kill list this tick.
+    pub(crate) any_killed: bool,
+    /// Scratch buffers for one tick (not part of the logical state).
+    pub(crate) scratch_a: Vec<u32>,
+    pub(crate) scratch_b: Vec<u32>,
+    pub(crate) scratch_hits: Vec<u32>,
+    pub(crate) scratch_dirs: Vec<Dir>,
+    pub(crate) scratch_targets: Vec<u32>,
+}
+
+impl Clone for State {
+    fn clone(&self) -> State {
+        let mut s = State::default();
+        s.clone_from(self);
+        s
+    }
+
+    fn clone_from(&mut self, o: &State) {
+        self.sprites.clone_from(&o.sprites);
+        self.order.clone_from(&o.order);
+        self.type_off.clone_from(&o.type_off);
+        self.avatar = o.avatar;
+        self.score = o.score;
+        self.tick = o.tick;
+        self.ended = o.ended;
+        self.winner = o.winner;
+        self.last_action = o.last_action;
+        self.next_id = o.next_id;
+        self.num_sprites = o.num_sprites;
+        self.time_queue.clone_from(&o.time_queue);
+        self.any_killed = o.any_killed;
+    }
+}
+
+impl State {
+    /// The number of sprites of type `t` (own group only, killed-but-not-removed included).
+    #[inline]
+    pub(crate) fn type_len(&self, t: u16) -> usize {
+        (self.type_off[t as usize + 1] - self.type_off[t as usize]) as usize
+    }
+
+    /// The sprite index of the `k`th sprite of type `t`.
+    #[inline]
+    pub(crate) fn type_nth(&self, t: u16, k: usize) -> u32 {
+        self.order[self.type_off[t as usize] as usize + k]
+    }
+
+    /// Type `t`'s sprite indices.
+    #[inline]
+    pub(crate) fn of_type(&self, t: u16) -> &[u32] {
+        &self.order[self.type_off[t as usize] as usize..self.type_off[t as usize + 1] as usize]
+    }
+
+    /// Rebuilds the per-type lists from the sprite vector (a counting sort; no allocation once warm).
+    pub(crate) fn rebuild_order(&mut self, ntypes: usize) {
+        self.type_off.clear();
+        self.type_off.resize(ntypes + 1, 0);
+        for s in &self.sprites {
+            self.type_off[s.ty as usize + 1] += 1;
+        }
+        for t in 0..ntypes {
+            self.type_off[t + 1] += self.type_off[t];
+        }
+        self.order.clear();
+        self.order.resize(self.sprites.len(), 0);
+        // Fill using a running cursor per type; scratch_a holds the cursors.
+        self.scratch_a.clear();
+        self.scratch_a.extend_from_slice(&self.type_off[..ntypes]);
+        for (i, s) in self.sprites.iter().enumerate() {
+            let c = &mut self.scratch_a[s.ty as usize];
+            self.order[*c as usize] = i as u32;
+            *c += 1;
+        }
+    }
+
+    /// Appends a sprite and files it at the end of its type's list.
+    pub(crate) fn push_sprite(&mut self, s: Sprite) -> u32 {
+        let idx = self.sprites.len() as u32;
+        let t = s.ty as usize;
+        self.sprites.push(s);
+        let at = self.type_off[t + 1] as usize;
+        self.order.insert(at, idx);
+        for off in &mut self.type_off[t + 1..] {
+            *off += 1;
+        }
+        idx
+    }
+
+    /// The avatar sprite, if there is one.
+    pub fn avatar(&self) -> Option<&Sprite> {
+        self.sprites.get(self.avatar as usize)
+    }
+
+    /// The avatar's score.
+    pub fn score(&self) -> f64 {
+        self.score
+    }
+
+    /// GVGAI's game tick (-1 before the first tick, then the number of the last tick played).
+    pub fn game_tick(&self) -> i32 {
+        self.tick
+    }
+
+    /// Whether the game has ended.
+    pub fn is_ended(&self) -> bool {
+        self.ended
+    }
+
+    /// The avatar's win state.
+    pub fn winner(&self) -> Winner {
+        self.winner
+    }
+
+    /// Every sprite still in the game, in creation order (disabled ones included; check [`Sprite::DISABLED`]).
+    pub fn sprites(&self) -> &[Sprite] {
+        &self.sprites
+    }
+}
