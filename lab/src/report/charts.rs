@@ -53,6 +53,8 @@ pub fn win_rate_bars(c: &ConfigAnalysis) -> Result<String> {
         chart
             .configure_mesh()
             .disable_x_mesh()
+            .light_line_style(WHITE)
+            .y_labels(11)
             .x_labels(games.len().max(1))
             .x_label_formatter(&label)
             .y_desc("victories (%)")
@@ -120,6 +122,8 @@ pub fn win_rate_lines(a: &Analysis) -> Result<String> {
         };
         chart
             .configure_mesh()
+            .light_line_style(WHITE)
+            .y_labels(11)
             .x_labels(configs.len().max(1))
             .x_label_formatter(&label)
             .y_desc("victories (%)")
