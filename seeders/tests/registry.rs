@@ -53,4 +53,9 @@ fn agents_without_a_population_reject_a_seeder() {
     let spec = AgentSpec::parse("length = 0\n[agent]\nname = \"mcts\"\n", "z.toml").unwrap();
     let e = registry::build_agent(&spec).err().unwrap().to_string();
     assert!(e.starts_with("z.toml:1:1: ") && e.contains("at least 1"), "{e}");
+    let spec = AgentSpec::parse("length = 1000000\n[agent]\nname = \"mcts\"\n", "z.toml").unwrap();
+    let e = registry::build_agent(&spec).err().unwrap().to_string();
+    assert!(e.starts_with("z.toml:1:1: ") && e.contains("above the maximum"), "{e}");
+    let e = registry::build_seeder(&PluginSpec::new("mcts").with("rollout_depth", 1_000_000)).err().unwrap();
+    assert!(e.to_string().contains("above the maximum"), "{e}");
 }

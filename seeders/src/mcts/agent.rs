@@ -2,6 +2,7 @@
 
 use rand::Rng;
 use rhea_core::registry::{Build, Default, Descriptor, Param, Params};
+use rhea_core::rhea::MAX_LENGTH;
 use rhea_core::{Agent, AgentSettings, AgentSpec, ConfigError, Evaluator, SearchContext};
 
 use super::tree::{Bounds, MctsConfig, OpenLoopTree};
@@ -42,6 +43,9 @@ impl MctsAgent {
         let depth = s.length.unwrap_or(DEFAULT_ROLLOUT_DEPTH);
         if depth == 0 {
             return Err(s.error("length", "length (the rollout depth) must be at least 1"));
+        }
+        if depth > MAX_LENGTH {
+            return Err(s.error("length", format!("length {depth} is above the maximum {MAX_LENGTH}")));
         }
         let config = MctsConfig {
             k: p.float_in("k", 0.0, f64::MAX).map_err(at)?,

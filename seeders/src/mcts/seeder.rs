@@ -1,6 +1,7 @@
 //! C-MCTS-S: the first individual is the most-visited line of an open-loop MCTS run on part of the budget.
 
 use rhea_core::registry::{Build, Default, Descriptor, Param, Params};
+use rhea_core::rhea::MAX_LENGTH;
 use rhea_core::{Evaluator, Gene, MctsValue, Population, SearchContext, Seeder};
 
 use super::tree::{Bounds, MctsConfig, OpenLoopTree};
@@ -65,11 +66,12 @@ impl MctsSeeder {
             other => return Err(format!("value `{other}` is not one of: mcts, pipeline")),
         };
         let min_visits = u32::try_from(p.count("min_visits", 0)?).map_err(|_| "min_visits is too large".to_string())?;
-        let config = MctsConfig {
-            k: p.float_in("k", 0.0, f64::MAX)?,
-            rollout_depth: p.count("rollout_depth", 0)?,
-            bounds: Bounds::parse(p.str("bounds")?)?,
-        };
+        let rollout_depth = p.count("rollout_depth", 0)?;
+        if rollout_depth > MAX_LENGTH {
+            return Err(format!("rollout_depth {rollout_depth} is above the maximum {MAX_LENGTH}"));
+        }
+        let config =
+            MctsConfig { k: p.float_in("k", 0.0, f64::MAX)?, rollout_depth, bounds: Bounds::parse(p.str("bounds")?)? };
         Ok(MctsSeeder::new(p.float_in("share", 0.0, 1.0)?, config, min_visits, value))
     }
 }
