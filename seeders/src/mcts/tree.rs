@@ -353,6 +353,71 @@ impl OpenLoopTree {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::SeedableRng;
+    use rhea_core::testing::GridWalk;
+    use rhea_core::{Game, MctsValue, Search};
+
+    fn searched(bounds: Bounds, budget: u64, seed: u64) -> (OpenLoopTree, u64) {
+        let game = GridWalk::new(6, 6, 40);
+        let root = game.initial_state(&mut rand_chacha::ChaCha8Rng::seed_from_u64(0));
+        let mut ctx = Search::new(&game, &root, Box::new(rand_chacha::ChaCha8Rng::seed_from_u64(seed)));
+        ctx.begin(&root, budget, true);
+        let mut tree = OpenLoopTree::new();
+        let config = MctsConfig { rollout_depth: 6, bounds, ..MctsConfig::default() };
+        let iterations = tree.search(&mut ctx, &config, &MctsValue::default());
+        (tree, iterations)
+    }
+
+    #[test]
+    fn visits_add_up_and_every_created_child_was_visited() {
+        for bounds in [Bounds::Backup, Bounds::Rollout] {
+            let (tree, iterations) = searched(bounds, 500, 1);
+            assert_eq!(tree.visits(ROOT) as u64, iterations);
+            for (i, n) in tree.nodes.iter().enumerate() {
+                if !n.created {
+                    assert_eq!(n.visits, 0);
+                    continue;
+                }
+                let below: u32 = tree.children(i).map(|c| c.visits).sum();
+                assert!(below <= n.visits, "node {i}: children {below} > {}", n.visits);
+                if i == ROOT {
+                    assert_eq!(below, n.visits, "the root never rolls out itself");
+                }
+                assert!(tree.children(i).all(|c| c.visits >= 1));
+                assert!(n.depth <= 6);
+            }
+        }
+    }
+
+    #[test]
+    fn rollout_bounds_leave_the_root_unnormalised() {
+        let (tree, _) = searched(Bounds::Rollout, 300, 2);
+        assert!(tree.nodes[ROOT].lo > tree.nodes[ROOT].hi, "the root never widened its bounds");
+        let (tree, _) = searched(Bounds::Backup, 300, 2);
+        let r = &tree.nodes[ROOT];
+        assert!(r.lo <= r.hi);
+        for c in tree.children(ROOT) {
+            assert!(c.mean >= r.lo - 1e-6 && c.mean <= r.hi + 1e-6);
+        }
+    }
+
+    #[test]
+    fn the_arena_is_reused_across_decisions() {
+        let game = GridWalk::new(6, 6, 40);
+        let root = game.initial_state(&mut rand_chacha::ChaCha8Rng::seed_from_u64(0));
+        let mut ctx = Search::new(&game, &root, Box::new(rand_chacha::ChaCha8Rng::seed_from_u64(3)));
+        let mut tree = OpenLoopTree::new();
+        let config = MctsConfig { rollout_depth: 6, ..MctsConfig::default() };
+        let mut capacity = 0;
+        for decision in 0..5 {
+            ctx.begin(&root, 300, true);
+            tree.search(&mut ctx, &config, &MctsValue::default());
+            if decision == 0 {
+                capacity = tree.nodes.capacity() * 2;
+            }
+            assert!(tree.nodes.capacity() <= capacity, "decision {decision} regrew the arena");
+        }
+    }
 
     #[test]
     fn normalise_is_identity_without_a_range() {
