@@ -1,0 +1,26 @@
+//! Fuzzes the VGDL game parser and compiler, then plays a few ticks of what compiles.
+//!
+//! Input: a game description; it is played on a fixed small level.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use rhea_core::Game;
+use rhea_vgdl::{JavaRandom, VgdlGame};
+
+const LEVEL: &str = "wwwwwwww\nwA  1 2w\nw 3  4 w\nwwwwwwww\n";
+
+fuzz_target!(|data: &[u8]| {
+    let text = String::from_utf8_lossy(data);
+    match VgdlGame::from_sources(&text, "fuzz.txt", LEVEL, "fuzz_lvl0.txt") {
+        Ok(game) => {
+            let mut rng = JavaRandom::new(7);
+            let mut s = game.initial_state(&mut rng);
+            for t in 0..50u32 {
+                let acts = game.legal_actions(&s).to_vec();
+                let a = if acts.is_empty() { game.nil_action().unwrap_or(0) } else { acts[t as usize % acts.len()] };
+                game.advance(&mut s, a, &mut rng);
+            }
+        }
+        Err(e) => assert!(e.line >= 1, "error without a line: {e}"),
+    }
+});

@@ -1,0 +1,20 @@
+//! Fuzzes the level loader with a fixed game that maps several characters.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use rhea_core::Game;
+use rhea_vgdl::{JavaRandom, VgdlGame};
+
+const GAME: &str = "BasicGame\n  SpriteSet\n    goal > Immovable\n    rock > Passive\n    bat > RandomNPC\n  InteractionSet\n    avatar wall > stepBack\n    rock avatar > bounceForward\n    rock wall > undoAll\n    bat wall > stepBack\n    goal avatar > killSprite scoreChange=1\n  LevelMapping\n    g > goal\n    r > rock\n    b > bat\n  TerminationSet\n    SpriteCounter stype=goal limit=0 win=True\n";
+
+fuzz_target!(|data: &[u8]| {
+    let text = String::from_utf8_lossy(data);
+    if let Ok(game) = VgdlGame::from_sources(GAME, "fixed.txt", &text, "fuzz_lvl0.txt") {
+        let mut rng = JavaRandom::new(3);
+        let mut s = game.initial_state(&mut rng);
+        for _ in 0..20 {
+            let a = game.legal_actions(&s).first().copied().unwrap_or(0);
+            game.advance(&mut s, a, &mut rng);
+        }
+    }
+});
