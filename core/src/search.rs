@@ -100,12 +100,8 @@ impl<'g, G: Game> Search<'g, G> {
         self.depth = 0;
         self.actions.clear();
         self.actions.extend_from_slice(self.game.legal_actions(root));
-        if include_nil {
-            if let Some(nil) = self.game.nil_action() {
-                if !self.actions.contains(&nil) {
-                    self.actions.push(nil);
-                }
-            }
+        if let Some(nil) = self.game.nil_action().filter(|n| include_nil && !self.actions.contains(n)) {
+            self.actions.push(nil);
         }
     }
 

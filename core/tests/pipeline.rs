@@ -203,10 +203,7 @@ impl Agent for RandomAgent {
 fn rhea_finds_the_optimum_far_more_often_than_random_play() {
     let game = GridWalk::new(6, 6, 40);
     let opt = game.optimum_ticks();
-    let text = A_VANILLA
-        .replace("budget = 900", "budget = 900")
-        .replace("length = 14", "length = 6")
-        .replace("name = \"win-score\"", "name = \"score\"");
+    let text = A_VANILLA.replace("length = 14", "length = 6").replace("name = \"win-score\"", "name = \"score\"");
     let runs = 20;
     let rhea_opt = (0..runs).filter(|&s| {
         let r = play(s, &game, &text);
