@@ -1,0 +1,146 @@
+//! Writing watched games to disk: animated GIFs and PNG contact sheets of [`Frame`]s.
+//!
+//! Frames come from a domain renderer (e.g. the VGDL renderer's `Look::frame`) through the [`RgbFrame`] trait;
+//! this module only encodes them.
+//!
+//! ```no_run
+//! use rhea_lab::animate::{RgbFrame, write_gif, write_png_strip};
+//! struct Solid(u8);
+//! impl RgbFrame for Solid {
+//!     fn width(&self) -> u32 { 8 }
+//!     fn height(&self) -> u32 { 8 }
+//!     fn rgb(&self) -> &[u8] { if self.0 == 0 { &[255; 192] } else { &[0; 192] } }
+//! }
+//! let frames = [Solid(0), Solid(1)];
+//! write_gif(&frames, std::path::Path::new("out.gif"), 100).unwrap();
+//! write_png_strip(&frames, 1, std::path::Path::new("out.png")).unwrap();
+//! ```
+
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+
+/// An RGB image to encode: `rgb()` holds `width() * height()` pixels, row by row, 3 bytes (R, G, B) each.
+pub trait RgbFrame {
+    /// Width in pixels.
+    fn width(&self) -> u32;
+    /// Height in pixels.
+    fn height(&self) -> u32;
+    /// The pixel bytes.
+    fn rgb(&self) -> &[u8];
+}
+
+/// Frames per row of a [`write_png_strip`] sheet; longer sequences wrap onto more rows.
+pub const STRIP_COLUMNS: usize = 10;
+
+/// Pixels of [`STRIP_GAP_COLOR`] between the frames of a sheet.
+pub const STRIP_GAP: u32 = 2;
+
+/// The colour between frames on a sheet (mid grey, distinct from black boards).
+pub const STRIP_GAP_COLOR: [u8; 3] = [128, 128, 128];
+
+/// Writes `frames` as an endlessly looping animated GIF at `path`, showing each frame for `delay_ms`
+/// milliseconds (GIF counts in hundredths of a second, so the delay is rounded to 10 ms; 0 means "as fast as
+/// the viewer goes").
+///
+/// Frames with at most 256 colours (every VGDL frame: one flat colour per sprite type) are stored exactly; others
+/// are quantised. Errors: no frames, a frame whose `rgb` length does not match its size, a side over 65535
+/// pixels, or any IO problem (with the path in the message).
+pub fn write_gif<F: RgbFrame>(frames: &[F], path: &Path, delay_ms: u32) -> Result<()> {
+    let Some(first) = frames.first() else { bail!("cannot write {}: no frames", path.display()) };
+    let (width, height) = (gif_side(first.width(), path)?, gif_side(first.height(), path)?);
+    let file = File::create(path).with_context(|| format!("creating {}", path.display()))?;
+    let mut encoder = gif::Encoder::new(BufWriter::new(file), width, height, &[])
+        .with_context(|| format!("writing {}", path.display()))?;
+    encoder.set_repeat(gif::Repeat::Infinite).with_context(|| format!("writing {}", path.display()))?;
+    let delay = u16::try_from(delay_ms.div_ceil(10)).unwrap_or(u16::MAX);
+    for (i, frame) in frames.iter().enumerate() {
+        check_frame(frame, i, path)?;
+        let (w, h) = (gif_side(frame.width(), path)?, gif_side(frame.height(), path)?);
+        let mut out = match exact_palette(frame) {
+            Some((palette, indices)) => gif::Frame::from_palette_pixels(w, h, indices, palette, None),
+            None => gif::Frame::from_rgb_speed(w, h, frame.rgb(), 10),
+        };
+        out.delay = delay;
+        encoder.write_frame(&out).with_context(|| format!("writing frame {i} of {}", path.display()))?;
+    }
+    Ok(())
+}
+
+/// Writes every `every_n`th frame (the first, then frame `every_n`, `2 * every_n`, ...; an `every_n` of 0 counts
+/// as 1) side by side into one PNG at `path`, [`STRIP_COLUMNS`] frames per row with [`STRIP_GAP`] pixels between
+/// them: a contact sheet of the episode. Errors: no frames, a frame whose `rgb` length does not match its size,
+/// or any IO problem.
+pub fn write_png_strip<F: RgbFrame>(frames: &[F], every_n: usize, path: &Path) -> Result<()> {
+    let picked: Vec<&F> = frames.iter().step_by(every_n.max(1)).collect();
+    if picked.is_empty() {
+        bail!("cannot write {}: no frames", path.display());
+    }
+    for (i, frame) in picked.iter().enumerate() {
+        check_frame(*frame, i * every_n.max(1), path)?;
+    }
+    let cell_w = picked.iter().map(|f| f.width()).max().unwrap_or(0);
+    let cell_h = picked.iter().map(|f| f.height()).max().unwrap_or(0);
+    let columns = picked.len().min(STRIP_COLUMNS) as u32;
+    let rows = picked.len().div_ceil(STRIP_COLUMNS) as u32;
+    let sheet_w = columns * cell_w + (columns - 1) * STRIP_GAP;
+    let sheet_h = rows * cell_h + (rows - 1) * STRIP_GAP;
+    let mut sheet = image::RgbImage::from_pixel(sheet_w, sheet_h, image::Rgb(STRIP_GAP_COLOR));
+    for (i, frame) in picked.iter().enumerate() {
+        let ox = (i % STRIP_COLUMNS) as u32 * (cell_w + STRIP_GAP);
+        let oy = (i / STRIP_COLUMNS) as u32 * (cell_h + STRIP_GAP);
+        for y in 0..frame.height() {
+            for x in 0..frame.width() {
+                let at = (y as usize * frame.width() as usize + x as usize) * 3;
+                let p = &frame.rgb()[at..at + 3];
+                sheet.put_pixel(ox + x, oy + y, image::Rgb([p[0], p[1], p[2]]));
+            }
+        }
+    }
+    sheet.save_with_format(path, image::ImageFormat::Png).with_context(|| format!("writing {}", path.display()))
+}
+
+fn check_frame<F: RgbFrame>(frame: &F, index: usize, path: &Path) -> Result<()> {
+    let expected = frame.width() as usize * frame.height() as usize * 3;
+    if frame.rgb().len() != expected || frame.width() == 0 || frame.height() == 0 {
+        bail!(
+            "cannot write {}: frame {index} is {}x{} but holds {} bytes (expected {expected}, and no empty side)",
+            path.display(),
+            frame.width(),
+            frame.height(),
+            frame.rgb().len()
+        );
+    }
+    Ok(())
+}
+
+fn gif_side(side: u32, path: &Path) -> Result<u16> {
+    u16::try_from(side).with_context(|| format!("cannot write {}: side {side} exceeds GIF's 65535", path.display()))
+}
+
+/// The frame's colours as a palette (RGB triples) and one index per pixel, if it has at most 256 colours.
+fn exact_palette<F: RgbFrame>(frame: &F) -> Option<(Vec<u8>, Vec<u8>)> {
+    let mut colors: Vec<[u8; 3]> = Vec::new();
+    let mut indices = Vec::with_capacity(frame.rgb().len() / 3);
+    let mut last: Option<([u8; 3], u8)> = None;
+    for p in frame.rgb().chunks_exact(3) {
+        let c = [p[0], p[1], p[2]];
+        // Boards are long runs of one colour, so the previous pixel's index is usually the answer.
+        let index = match last {
+            Some((lc, li)) if lc == c => li,
+            _ => match colors.iter().position(|&k| k == c) {
+                Some(i) => i as u8,
+                None if colors.len() < 256 => {
+                    colors.push(c);
+                    (colors.len() - 1) as u8
+                }
+                None => return None,
+            },
+        };
+        last = Some((c, index));
+        indices.push(index);
+    }
+    Some((colors.concat(), indices))
+}
