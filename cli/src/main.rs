@@ -5,6 +5,7 @@ mod cmd_check;
 mod cmd_list;
 mod cmd_merge;
 mod cmd_play;
+mod cmd_replay;
 mod cmd_report;
 mod cmd_run;
 
@@ -41,6 +42,10 @@ enum Command {
     ///
     /// Example: rhea play --agent a-vanilla --game gridwalk --seed 7
     Play(cmd_play::PlayArgs),
+    /// Replay an action list on a VGDL game (GVGAI's action-file format) and write its per-tick trace.
+    ///
+    /// Example: rhea replay --game aliens --level 0 --actions aliens_lvl0_s1001.actions.txt --trace out.jsonl
+    Replay(cmd_replay::ReplayArgs),
     /// Run an experiment grid in parallel into a results file (resumable, shardable), then print its report.
     ///
     /// Example: rhea run configs/experiments/paper-2017.toml --resume
@@ -61,6 +66,7 @@ fn main() -> ExitCode {
         Some(Command::List(a)) => cmd_list::run(a),
         Some(Command::Check(a)) => cmd_check::run(a),
         Some(Command::Play(a)) => cmd_play::run(a),
+        Some(Command::Replay(a)) => cmd_replay::run(a),
         Some(Command::Run(a)) => cmd_run::run(a),
         Some(Command::Report(a)) => cmd_report::run(a),
         Some(Command::Merge(a)) => cmd_merge::run(a),
