@@ -1,7 +1,28 @@
 //! Writing watched games to disk: animated GIFs and PNG contact sheets of [`Frame`]s.
 //!
-//! Frames come from a domain renderer (e.g. the VGDL renderer's `Look::frame`) through the [`RgbFrame`] trait;
-//! this module only encodes them.
+//! Frames come from a domain renderer through the [`RgbFrame`] trait (implemented here for the VGDL renderer's
+//! [`rhea_vgdl::render::Frame`]); this module only encodes them. Watching a VGDL episode:
+//!
+//! ```no_run
+//! use rhea_core::Game;
+//! use rhea_vgdl::render::{Look, TextOptions};
+//! # fn demo(game: &rhea_vgdl::VgdlGame, rng: &mut dyn rand::RngCore) -> anyhow::Result<()> {
+//! let look = Look::new(game);
+//! let mut state = game.initial_state(rng);
+//! let mut frames = vec![look.frame(game, &state, 8)];
+//! while !game.is_over(&state) {
+//!     let action = game.legal_actions(&state)[0];
+//!     game.advance(&mut state, action, rng);
+//!     print!("{}", look.text(game, &state, &TextOptions::terminal()));
+//!     frames.push(look.frame(game, &state, 8));
+//! }
+//! rhea_lab::animate::write_gif(&frames, std::path::Path::new("episode.gif"), 100)?;
+//! rhea_lab::animate::write_png_strip(&frames, 25, std::path::Path::new("episode.png"))?;
+//! # Ok(())
+//! # }
+//! ```
+//!
+//! Any other image type can be encoded by implementing [`RgbFrame`]:
 //!
 //! ```no_run
 //! use rhea_lab::animate::{RgbFrame, write_gif, write_png_strip};
@@ -30,6 +51,18 @@ pub trait RgbFrame {
     fn height(&self) -> u32;
     /// The pixel bytes.
     fn rgb(&self) -> &[u8];
+}
+
+impl RgbFrame for rhea_vgdl::render::Frame {
+    fn width(&self) -> u32 {
+        self.width
+    }
+    fn height(&self) -> u32 {
+        self.height
+    }
+    fn rgb(&self) -> &[u8] {
+        &self.rgb
+    }
 }
 
 /// Frames per row of a [`write_png_strip`] sheet; longer sequences wrap onto more rows.

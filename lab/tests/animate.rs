@@ -110,3 +110,33 @@ fn bad_input_is_an_error_not_a_panic() {
     let e = write_gif(&[frame(0)], &dir.path().join("missing/dir/x.gif"), 10).unwrap_err();
     assert!(format!("{e:#}").contains("missing/dir"), "{e:#}");
 }
+
+#[test]
+fn a_vgdl_episode_becomes_a_gif_with_one_frame_per_state() {
+    use rhea_core::Game;
+    use rhea_vgdl::render::Look;
+    let text = "BasicGame square_size=10\n  SpriteSet\n    floor > Immovable color=GREEN\n  InteractionSet\n    \
+                avatar wall > stepBack\n  LevelMapping\n    . > floor\n    A > floor avatar\n  TerminationSet\n    \
+                Timeout limit=5 win=True\n";
+    let game = rhea_vgdl::VgdlGame::from_sources(text, "t.txt", "wwwww\nwA..w\nw...w\nwwwww\n", "l.txt").unwrap();
+    let look = Look::new(&game);
+    let mut rng = rhea_vgdl::JavaRandom::new(1);
+    let mut state = game.initial_state(&mut rng);
+    let mut frames = vec![look.frame(&game, &state, 3)];
+    while !game.is_over(&state) {
+        game.advance(&mut state, rhea_vgdl::actions::RIGHT, &mut rng);
+        frames.push(look.frame(&game, &state, 3));
+    }
+    assert!(frames.len() >= 3);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("episode.gif");
+    write_gif(&frames, &path, 50).unwrap();
+    let mut decoder = gif::DecodeOptions::new().read_info(std::fs::File::open(&path).unwrap()).unwrap();
+    assert_eq!((decoder.width(), decoder.height()), (15, 12));
+    let mut count = 0;
+    while decoder.read_next_frame().unwrap().is_some() {
+        count += 1;
+    }
+    assert_eq!(count, frames.len());
+    write_png_strip(&frames, 2, &dir.path().join("episode.png")).unwrap();
+}
