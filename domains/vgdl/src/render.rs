@@ -141,10 +141,11 @@ impl Look {
     /// Chooses glyphs and colours for `game`'s types.
     ///
     /// * Glyphs come from the type name: its first letter (lowercase, then uppercase), then its other letters and
-    ///   digits, then digits and symbols, so each drawable type gets its own. Types drawn later (on top, e.g.
-    ///   the avatar) choose first; an avatar type prefers `A`. The background, i.e. the type that lies under
-    ///   other sprites and covers most of the level when it is built (at least a quarter of the cells), typically a
-    ///   floor, gets [`FILLER_GLYPH`] so the board stays readable.
+    ///   digits, then digits and symbols, so each drawable type gets its own. As in GVGAI level files, `wall` is
+    ///   `w` and the (topmost) avatar type is `A`; the other types choose in reverse draw order, so upper layers
+    ///   choose first. The background, i.e. the type other than `wall` that covers most of the level when it is
+    ///   built (at least a quarter of the cells), typically a floor, gets [`FILLER_GLYPH`] so the board stays
+    ///   readable.
     /// * Colours are the type's VGDL `color` (or its class default), else a fixed palette colour picked from the
     ///   name.
     pub fn new(game: &VgdlGame) -> Look {
@@ -269,46 +270,33 @@ impl Look {
     }
 }
 
-/// The level's background type: among the types that are the lowest drawn sprite of a cell holding several
-/// sprites, the one in most cells, if it is in at least [`FILLER_MIN_PERCENT`] of them.
+/// The level's background type: the drawn type (other than `wall`) found in most cells when the level is built,
+/// if it is in at least [`FILLER_MIN_PERCENT`] of them.
 fn background_type(game: &VgdlGame, drawn: &[u16]) -> Option<u16> {
     let def = game.def();
     let (w, h) = game.grid_size();
     let block = game.block_size().max(1);
-    let rank = |t: u16| drawn.iter().position(|&d| d == t);
-    // Per cell: (number of drawn sprites, lowest-ranked drawn type).
-    let mut cells: Vec<(usize, Option<u16>)> = vec![(0, None); w * h];
     let mut cover = vec![0usize; def.types.len()];
-    let mut seen = vec![usize::MAX; def.types.len()];
+    let mut last_cell = vec![usize::MAX; def.types.len()];
     for &(t, x, y) in &def.level_sprites {
         let (cx, cy) = ((x / block) as usize, (y / block) as usize);
-        let Some(r) = rank(t) else { continue };
-        if x < 0 || y < 0 || cx >= w || cy >= h {
+        if x < 0 || y < 0 || cx >= w || cy >= h || t as usize >= cover.len() {
             continue;
         }
+        // A cell can stack one type twice; level sprites come cell by cell, so comparing with the last cell
+        // counts each cell once.
         let cell = cy * w + cx;
-        if seen[t as usize] != cell {
-            seen[t as usize] = cell;
+        if last_cell[t as usize] != cell {
+            last_cell[t as usize] = cell;
             cover[t as usize] += 1;
-        }
-        let entry = &mut cells[cell];
-        entry.0 += 1;
-        if entry.1.is_none_or(|b| rank(b).is_some_and(|rb| r < rb)) {
-            entry.1 = Some(t);
-        }
-    }
-    let mut under = vec![false; def.types.len()];
-    for &(n, bottom) in &cells {
-        if let (true, Some(b)) = (n >= 2, bottom) {
-            under[b as usize] = true;
         }
     }
     drawn
         .iter()
         .copied()
-        .filter(|&t| under[t as usize])
+        .filter(|&t| def.types[t as usize].name != "wall")
         .max_by_key(|&t| (cover[t as usize], std::cmp::Reverse(t)))
-        .filter(|&t| cover[t as usize] * 100 >= FILLER_MIN_PERCENT * (w * h).max(1))
+        .filter(|&t| cover[t as usize] > 0 && cover[t as usize] * 100 >= FILLER_MIN_PERCENT * (w * h).max(1))
 }
 
 /// Gives each type in `priority` a unique glyph (see [`Look::new`]); other types get [`UNKNOWN_GLYPH`].
@@ -318,15 +306,21 @@ fn assign_glyphs(names: &[String], priority: &[u16], avatars: &[bool], filler: O
     if let Some(f) = filler {
         glyphs[f as usize] = FILLER_GLYPH;
     }
+    // GVGAI's level files spell walls `w` and the avatar `A`; keep those two letters for them.
+    let wall = priority.iter().copied().find(|&t| names[t as usize] == "wall" && Some(t) != filler);
+    let avatar = priority.iter().copied().find(|&t| avatars[t as usize] && Some(t) != filler);
+    for (t, c) in [(wall, 'w'), (avatar, 'A')] {
+        if let Some(t) = t {
+            glyphs[t as usize] = c;
+            taken.push(c);
+        }
+    }
     for &t in priority {
         if Some(t) == filler || glyphs[t as usize] != UNKNOWN_GLYPH {
             continue;
         }
         let name = &names[t as usize];
         let mut candidates: Vec<char> = Vec::new();
-        if avatars[t as usize] {
-            candidates.push('A');
-        }
         for c in name.chars().filter(|c| c.is_ascii_alphanumeric()) {
             candidates.push(c.to_ascii_lowercase());
             candidates.push(c.to_ascii_uppercase());
@@ -372,6 +366,14 @@ mod tests {
         // Priority: upper layers first; `parent` (7) is never drawn.
         let g = assign_glyphs(&n, &[1, 4, 3, 2, 6, 5, 0], &avatars, Some(5));
         assert_eq!(g, ['w', 'A', 'L', 'l', 'a', '.', '0', UNKNOWN_GLYPH]);
+    }
+
+    #[test]
+    fn wall_and_avatar_keep_their_level_file_letters() {
+        let n = names(&["wall", "avatar", "waiter", "Wolf", "angel"]);
+        // Upper layers first: angel, Wolf and waiter would otherwise take `a`/`A` and `w`/`W` before the others.
+        let g = assign_glyphs(&n, &[4, 3, 2, 1, 0], &[false, true, false, false, false], None);
+        assert_eq!(g, ['w', 'A', 'i', 'W', 'a']);
     }
 
     #[test]
