@@ -38,6 +38,8 @@ pub struct Clearance {
     height: usize,
     /// 2 clear, 1 free but touching, 0 obstacle.
     class: Vec<u8>,
+    /// The indices of the free but touching pixels, ascending.
+    touching: Vec<usize>,
 }
 
 impl Clearance {
@@ -56,7 +58,8 @@ impl Clearance {
                 };
             }
         }
-        Clearance { width: w, height: h, class }
+        let touching = (0..w * h).filter(|&i| class[i] == 1).collect();
+        Clearance { width: w, height: h, class, touching }
     }
 
     /// Whether a ship centred on pixel `(x, y)` touches nothing.
@@ -176,18 +179,15 @@ impl DistanceField {
     /// Forward and backward chamfer sweeps that give free, non-clear pixels a distance, until stable.
     fn extend_into_touching(&mut self, clearance: &Clearance) {
         let (w, h) = (self.width, self.height);
-        let touching = |i: usize| clearance.class[i] == 1;
-        if !(0..w * h).any(touching) {
+        if clearance.touching.is_empty() {
             return;
         }
         for _ in 0..64 {
             let mut changed = false;
             for pass in 0..2 {
-                for k in 0..w * h {
-                    let i = if pass == 0 { k } else { w * h - 1 - k };
-                    if !touching(i) {
-                        continue;
-                    }
+                let n = clearance.touching.len();
+                for k in 0..n {
+                    let i = clearance.touching[if pass == 0 { k } else { n - 1 - k }];
                     let (x, y) = (i % w, i / w);
                     let mut best = self.dist[i];
                     for (dx, dy, cost) in STEPS {

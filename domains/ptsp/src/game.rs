@@ -89,7 +89,7 @@ impl PtspGame {
     /// [`DEFAULT_MACRO_LENGTH`] ticks.
     ///
     /// Precomputes one distance field per waypoint and the route, in time and memory proportional to
-    /// pixels x waypoints (about 4 ms and 1 MB for a 300x300 map with 10 waypoints, in release).
+    /// pixels x waypoints (about 55 ms of CPU and 4 MB for a 300x300 map with 10 waypoints, in release).
     pub fn new(map: PtspMap, name: &str) -> Result<PtspGame, PtspError> {
         let pixels = map.width() * map.height();
         if pixels.saturating_mul(map.waypoints().len()) > MAX_FIELD_PIXELS {

@@ -130,9 +130,8 @@ const FLIP_X: u8 = 1;
 /// Negates `v.y`.
 const FLIP_Y: u8 = 2;
 
-/// Half the side of the box around the ship's pixel that must be free for the fast path: a contact
-/// point is at most 4.5 px away per axis, so its rounded pixel is at most 5 away; 6 leaves a margin.
-const SAFE_REACH: i64 = 6;
+/// Just above `WAYPOINT_PICKUP` squared: no distance whose square is beyond it can be below 7.
+const PICKUP_SQUARED_BOUND: f64 = WAYPOINT_PICKUP * WAYPOINT_PICKUP * (1.0 + 1e-12);
 
 /// The immutable part of the physics: the collision grid, the contact points and the waypoints.
 #[derive(Clone, Debug)]
@@ -141,8 +140,9 @@ pub struct Physics {
     height: i64,
     /// Collision class of each pixel, row-major.
     class: Vec<u8>,
-    /// Whether no contact point of a ship whose (unclamped) position rounds to this pixel can collide.
-    safe: Vec<bool>,
+    /// For a ship whose (unclamped) position rounds to this pixel, bit `i` is set when contact point `i`
+    /// can land on an obstacle or outside the map; 0 means no collision is possible.
+    near: Vec<u16>,
     contact: [[f64; 2]; CONTACT_POINTS],
     cos_steer: f64,
     sin_steer: f64,
@@ -167,7 +167,6 @@ impl Physics {
                 }
             }
         }
-        let safe = box_free(map, SAFE_REACH);
         let mut contact = [[0.0; 2]; CONTACT_POINTS];
         contact[0] = [0.0 * CONTACT_RADIUS, -CONTACT_RADIUS];
         let angle = 2.0 * std::f64::consts::PI / CONTACT_POINTS as f64;
@@ -176,13 +175,14 @@ impl Physics {
             let [x, y] = contact[i - 1];
             contact[i] = [x * c - y * s, x * s + y * c];
         }
+        let near = near_masks(map, &contact);
         let waypoints = map.waypoints().iter().map(|&(x, y)| [x as f64, y as f64]).collect::<Vec<_>>();
         let (sx, sy) = map.start();
         Physics {
             width: w,
             height: h,
             class,
-            safe,
+            near,
             contact,
             cos_steer: STEER_STEP.cos(),
             sin_steer: STEER_STEP.sin(),
@@ -294,7 +294,9 @@ impl Physics {
             left &= left - 1;
             let [wx, wy] = self.waypoints[i];
             let (dx, dy) = (wx - s.pos[0], wy - s.pos[1]);
-            if (dx * dx + dy * dy).sqrt() < WAYPOINT_PICKUP {
+            let d2 = dx * dx + dy * dy;
+            // The square filters cheaply; the root decides exactly as the framework does.
+            if d2 < PICKUP_SQUARED_BOUND && d2.sqrt() < WAYPOINT_PICKUP {
                 s.collected |= 1 << i;
                 s.steps_left = self.steps_per_waypoint;
             }
@@ -313,7 +315,12 @@ impl Physics {
     #[inline]
     fn collision(&self, raw: [f64; 2], p: [f64; 2], v: [f64; 2]) -> u8 {
         let (cx, cy) = (java_round(raw[0]), java_round(raw[1]));
-        if cx >= 0 && cy >= 0 && cx < self.width && cy < self.height && self.safe[(cy * self.width + cx) as usize] {
+        let candidates = if cx >= 0 && cy >= 0 && cx < self.width && cy < self.height {
+            self.near[(cy * self.width + cx) as usize]
+        } else {
+            u16::MAX
+        };
+        if candidates == 0 {
             return FREE;
         }
         let speed = (v[0] * v[0] + v[1] * v[1]).sqrt();
@@ -322,7 +329,11 @@ impl Physics {
             return FREE;
         }
         let vn = [v[0] / speed, v[1] / speed];
-        for r in &self.contact {
+        // The points that cannot touch anything are skipped; the others go in the framework's order.
+        let mut bits = candidates;
+        while bits != 0 {
+            let r = &self.contact[bits.trailing_zeros() as usize];
+            bits &= bits - 1;
             let q = [r[0] + raw[0], r[1] + raw[1]];
             let class = self.class_at(java_round(q[0]), java_round(q[1]));
             if class == FREE {
@@ -364,27 +375,78 @@ impl Physics {
     }
 }
 
-/// For each pixel, whether the square of half-side `reach` around it lies inside the map and holds no
-/// obstacle (2-D prefix sums of obstacle counts).
-pub(crate) fn box_free(map: &PtspMap, reach: i64) -> Vec<bool> {
+/// For each pixel `c`, the contact points that can land on an obstacle or outside the map when the
+/// ship's position rounds to `c`.
+///
+/// With `round(x) = floor(x + 0.5)`, `round(a + r) - round(a)` is `floor(r)` or `floor(r) + 1`, so contact
+/// point `r` lands in one of four pixels around `c + floor(r)`; the point is a candidate when any of them
+/// is an obstacle or outside.
+fn near_masks(map: &PtspMap, contact: &[[f64; 2]; CONTACT_POINTS]) -> Vec<u16> {
     let (w, h) = (map.width() as i64, map.height() as i64);
-    let stride = (w + 1) as usize;
-    let mut sum = vec![0u32; stride * (h + 1) as usize];
+    let offsets: Vec<(i64, i64)> = contact.iter().map(|r| (r[0].floor() as i64, r[1].floor() as i64)).collect();
+    let mut out = vec![0u16; (w * h) as usize];
     for y in 0..h {
-        let mut row = 0u32;
         for x in 0..w {
-            row += map.is_obstacle(x, y) as u32;
-            sum[(y + 1) as usize * stride + (x + 1) as usize] = sum[y as usize * stride + (x + 1) as usize] + row;
-        }
-    }
-    let mut out = vec![false; (w * h) as usize];
-    for y in reach..h - reach {
-        for x in reach..w - reach {
-            let (x0, y0, x1, y1) =
-                ((x - reach) as usize, (y - reach) as usize, (x + reach + 1) as usize, (y + reach + 1) as usize);
-            let n = sum[y1 * stride + x1] + sum[y0 * stride + x0] - sum[y0 * stride + x1] - sum[y1 * stride + x0];
-            out[(y * w + x) as usize] = n == 0;
+            let mut mask = 0u16;
+            for (i, &(ox, oy)) in offsets.iter().enumerate() {
+                let hit =
+                    [(0, 0), (1, 0), (0, 1), (1, 1)].iter().any(|&(dx, dy)| map.is_obstacle(x + ox + dx, y + oy + dy));
+                if hit {
+                    mask |= 1 << i;
+                }
+            }
+            out[(y * w + x) as usize] = mask;
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The framework's test over all 16 points, without the candidate masks.
+    fn collision_reference(ph: &Physics, raw: [f64; 2], p: [f64; 2], v: [f64; 2]) -> u8 {
+        let speed = (v[0] * v[0] + v[1] * v[1]).sqrt();
+        if speed == 0.0 {
+            return FREE;
+        }
+        let vn = [v[0] / speed, v[1] / speed];
+        for r in &ph.contact {
+            let q = [r[0] + raw[0], r[1] + raw[1]];
+            let class = ph.class_at(java_round(q[0]), java_round(q[1]));
+            if class == FREE {
+                continue;
+            }
+            let to = [q[0] - p[0], q[1] - p[1]];
+            let m = (to[0] * to[0] + to[1] * to[1]).sqrt();
+            if vn[0] * (to[0] / m) + vn[1] * (to[1] / m) > 0.5 {
+                return class;
+            }
+        }
+        FREE
+    }
+
+    #[test]
+    fn candidate_masks_never_change_the_collision_test() {
+        let mut map = PtspMap::blank(60, 50).unwrap();
+        map.fill_rect(20, 10, 26, 40, b'@');
+        map.fill_rect(30, 20, 50, 24, b'T');
+        map.set(40, 35, b'@');
+        let ph = Physics::new(&map);
+        // A fixed, dense sweep of positions (fractional offsets included) and directions.
+        let mut checked = 0;
+        for yi in 0..520 {
+            for xi in 0..620 {
+                let raw = [xi as f64 * 0.1 - 1.0, yi as f64 * 0.1 - 1.0];
+                let k = (xi * 7 + yi * 13) % 16;
+                let angle = k as f64 * std::f64::consts::PI / 8.0 + 0.1;
+                let v = [angle.cos() * 1.5, angle.sin() * 1.5];
+                let p = [raw[0].clamp(0.0, 59.0), raw[1]];
+                assert_eq!(ph.collision(raw, p, v), collision_reference(&ph, raw, p, v), "at {raw:?} v {v:?}");
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 520 * 620);
+    }
 }
