@@ -69,6 +69,8 @@ pub struct Look {
     colors: Vec<[u8; 3]>,
     /// Drawable types (in the draw order and not invisible), in draw order: the legend's order.
     legend: Vec<u16>,
+    /// `drawn[t]`: type `t` is in `legend`.
+    drawn: Vec<bool>,
 }
 
 /// What [`Look::text`] prints besides the board.
@@ -151,8 +153,8 @@ impl Look {
     pub fn new(game: &VgdlGame) -> Look {
         let def = game.def();
         let names: Vec<String> = game.type_names().iter().map(|n| n.to_string()).collect();
-        let drawn = |t: u16| !game.type_invisible(t);
-        let legend: Vec<u16> = def.sprite_order.iter().copied().filter(|&t| drawn(t)).collect();
+        let visible = |t: u16| !game.type_invisible(t);
+        let legend: Vec<u16> = def.sprite_order.iter().copied().filter(|&t| visible(t)).collect();
         let filler = background_type(game, &legend);
         let avatars: Vec<bool> = (0..names.len())
             .map(|t| def.types[t].class.is_some_and(|c| c.is_avatar()) || names[t] == "avatar")
@@ -161,7 +163,11 @@ impl Look {
         let glyphs = assign_glyphs(&names, &priority, &avatars, filler);
         let colors =
             (0..names.len()).map(|t| game.type_color(t as u16).unwrap_or_else(|| palette(&names[t]))).collect();
-        Look { names, glyphs, colors, legend }
+        let mut drawn = vec![false; names.len()];
+        for &t in &legend {
+            drawn[t as usize] = true;
+        }
+        Look { names, glyphs, colors, legend, drawn }
     }
 
     /// The glyph of a type ([`UNKNOWN_GLYPH`] for an unknown id or a type that is never drawn).
@@ -249,7 +255,7 @@ impl Look {
     }
 
     fn is_drawn(&self, type_id: u16) -> bool {
-        self.legend.contains(&type_id)
+        self.drawn.get(type_id as usize).copied().unwrap_or(false)
     }
 
     /// For each cell (row-major), the type of the last drawn sprite whose centre lies in it.
