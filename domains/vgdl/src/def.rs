@@ -190,6 +190,28 @@ pub struct GameDef {
     pub level_sprites: Vec<(u16, i32, i32)>,
     /// The type whose sprite is the avatar's class, for the action list (from the level's avatar).
     pub avatar_actions: Vec<u32>,
+    /// Level sprites of inert types, grouped by type in creation order: never copied with the state
+    /// (the state keeps one alive bit each).
+    pub statics: Vec<StaticSprite>,
+    /// `statics[static_off[t]..static_off[t+1]]` are type `t`'s.
+    pub static_off: Vec<u32>,
+    /// Static sprites per level cell (row-major), indices into `statics`: `static_cells[cell_off[c]..cell_off[c+1]]`.
+    pub static_cells: Vec<u32>,
+    /// Offsets into `static_cells`, one per cell plus one.
+    pub cell_off: Vec<u32>,
+}
+
+/// A level sprite of an inert type: where it is and which GVGAI sprite id it has.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StaticSprite {
+    /// Its type.
+    pub ty: u16,
+    /// Left edge, pixels.
+    pub x: i32,
+    /// Top edge, pixels.
+    pub y: i32,
+    /// GVGAI's sprite id.
+    pub id: u32,
 }
 
 const WALL: u16 = 0;
@@ -547,6 +569,10 @@ impl GameDef {
             grid: (w, h),
             level_sprites,
             avatar_actions,
+            statics: Vec::new(),
+            static_off: vec![0; ntypes + 1],
+            static_cells: Vec::new(),
+            cell_off: vec![0; w * h + 1],
         };
         def.finish_templates();
         def.mark_inert();
@@ -564,34 +590,43 @@ impl GameDef {
         }
     }
 
-    /// Marks types whose sprites provably never change on their own, so the tick loop can skip them:
-    /// static classes with no timer that no position-changing effect names as its first sprite.
+    /// Marks types whose sprites provably never change: static classes with no timer whose sprites no
+    /// effect moves or modifies (only kills or reads). Their level sprites become [`StaticSprite`]s.
     fn mark_inert(&mut self) {
-        let mut moved = vec![false; self.types.len()];
-        let mark = |def: &GameDef, moved: &mut Vec<bool>, t: u16| {
+        let mut touched = vec![false; self.types.len()];
+        let mark = |def: &GameDef, touched: &mut Vec<bool>, t: u16| {
             for &s in &def.types[t as usize].subtypes {
-                moved[s as usize] = true;
+                touched[s as usize] = true;
             }
         };
-        for (a, _, efs) in &self.pairs {
-            if efs.iter().any(|&e| self.effects[e].kind.moves_first()) {
-                mark(self, &mut moved, *a);
+        for (a, b, efs) in &self.pairs {
+            for &e in efs {
+                let k = &self.effects[e].kind;
+                if k.mutates_first() {
+                    mark(self, &mut touched, *a);
+                }
+                if k.mutates_second() {
+                    mark(self, &mut touched, *b);
+                }
+            }
+        }
+        for e in &self.effects {
+            if let EffectKind::SubtractHealthPoints { itype: Some(t), .. } = e.kind {
+                mark(self, &mut touched, t);
             }
         }
         for (t, efs) in self.eos_effects.iter().enumerate() {
-            if efs.iter().any(|&e| self.effects[e].kind.moves_first()) {
-                mark(self, &mut moved, t as u16);
+            if !efs.is_empty() {
+                mark(self, &mut touched, t as u16);
             }
         }
         for te in &self.time_effects {
             if let Some(t) = te.itype {
-                mark(self, &mut moved, t);
+                mark(self, &mut touched, t);
             }
         }
-        let any_undo = self.effects.iter().any(|e| matches!(e.kind, EffectKind::UndoAll { .. }));
         for (t, td) in self.types.iter_mut().enumerate() {
-            td.inert = !moved[t]
-                && !any_undo
+            td.inert = !touched[t]
                 && td.template.ttl < 0
                 && matches!(td.class, Some(SpriteClass::Immovable | SpriteClass::Door | SpriteClass::Portal))
                 && td.props.is_static;

@@ -192,17 +192,28 @@ const EFFECT_COMMON: &[&str] = &["scoreChange", "prob", "repeat"];
 const TIME_PARAMS: &[&str] = &["timer", "repeating", "nextExecution"];
 
 impl EffectKind {
-    /// Whether the effect can change the first sprite's position (so its type cannot be skipped as inert).
-    pub fn moves_first(&self) -> bool {
+    /// Whether the effect can change the first sprite other than by killing it (so it cannot be static).
+    pub fn mutates_first(&self) -> bool {
+        use EffectKind::*;
         matches!(
             self,
-            EffectKind::StepBack { .. }
-                | EffectKind::TurnAround
-                | EffectKind::WrapAround { .. }
-                | EffectKind::BounceForward
-                | EffectKind::TeleportToExit
-                | EffectKind::UndoAll { .. }
+            TurnAround
+                | ReverseDirection
+                | FlipDirection
+                | WrapAround { .. }
+                | BounceForward
+                | ChangeResource { .. }
+                | SpawnIfHasMore { .. }
+                | AddHealthPoints { .. }
+                | AddHealthPointsToMax { .. }
+                | SubtractHealthPoints { .. }
+                | TeleportToExit
         )
+    }
+
+    /// Whether the effect can change the second sprite other than by killing it.
+    pub fn mutates_second(&self) -> bool {
+        matches!(self, EffectKind::CollectResource { .. } | EffectKind::KillIfOtherHasMore { subtract: true, .. })
     }
 
     /// The types the effect may create.

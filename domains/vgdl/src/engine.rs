@@ -7,11 +7,12 @@
 use rand::RngCore;
 
 use crate::classes::SpriteClass;
+use crate::def::StaticSprite;
 use crate::def::{GameDef, MAX_SPRITES, MAX_TIMESTEPS, Props, TermKind};
 use crate::effects::EffectKind;
 use crate::game::actions;
 use crate::java_random::JavaDraws;
-use crate::state::{NO_RES, NONE, Sprite, State, Winner};
+use crate::state::{NO_RES, NONE, STATIC, Sprite, State, Winner};
 use crate::values::Dir;
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -65,6 +66,60 @@ pub(crate) fn initial_state(def: &GameDef) -> State {
     st
 }
 
+/// Moves the level sprites of inert types out of the state into `def.statics` (grouped by type, creation
+/// order kept) and indexes them by cell; the state keeps one alive bit per static sprite.
+pub(crate) fn split_statics(def: &mut GameDef, st: &mut State) {
+    let ntypes = def.types.len();
+    let mut statics: Vec<StaticSprite> = Vec::new();
+    for t in 0..ntypes as u16 {
+        def.static_off[t as usize] = statics.len() as u32;
+        if def.types[t as usize].inert {
+            for &i in st.of_type(t) {
+                let s = &st.sprites[i as usize];
+                statics.push(StaticSprite { ty: t, x: s.x, y: s.y, id: s.id });
+            }
+        }
+    }
+    def.static_off[ntypes] = statics.len() as u32;
+    let avatar_id = st.avatar().map(|a| a.id);
+    st.sprites.retain(|s| !def.types[s.ty as usize].inert);
+    st.avatar = avatar_id.and_then(|id| st.sprites.iter().position(|s| s.id == id)).map_or(NONE, |i| i as u32);
+    st.rebuild_order(ntypes);
+    let (gw, gh) = def.grid;
+    let bs = def.block_size;
+    let cell = |s: &StaticSprite| -> Option<usize> {
+        let (cx, cy) = (s.x.div_euclid(bs), s.y.div_euclid(bs));
+        (cx >= 0 && cy >= 0 && (cx as usize) < gw && (cy as usize) < gh).then(|| cy as usize * gw + cx as usize)
+    };
+    let mut counts = vec![0u32; gw * gh + 1];
+    for s in &statics {
+        if let Some(c) = cell(s) {
+            counts[c + 1] += 1;
+        }
+    }
+    for c in 0..gw * gh {
+        counts[c + 1] += counts[c];
+    }
+    let mut cursor = counts.clone();
+    let mut cells = vec![0u32; counts[gw * gh] as usize];
+    for (k, s) in statics.iter().enumerate() {
+        if let Some(c) = cell(s) {
+            cells[cursor[c] as usize] = k as u32;
+            cursor[c] += 1;
+        }
+    }
+    def.cell_off = counts;
+    def.static_cells = cells;
+    let words = statics.len().div_ceil(64);
+    st.static_alive = vec![0; words];
+    for k in 0..statics.len() {
+        st.static_alive[k >> 6] |= 1 << (k & 63);
+    }
+    st.static_killed = vec![0; words];
+    st.static_live = (0..ntypes).map(|t| def.static_off[t + 1] - def.static_off[t]).collect();
+    def.statics = statics;
+}
+
 /// Files a TIME effect into the queue as GVGAI's TreeSet does: before the first entry due at or after it.
 fn queue_time(st: &mut State, next: i32, idx: u16) {
     let at = st.time_queue.iter().position(|&(n, _)| n >= next).unwrap_or(st.time_queue.len());
@@ -86,9 +141,105 @@ fn is_avatar_sprite(def: &GameDef, s: &Sprite) -> bool {
     class_of(def, s).is_some_and(|c| c.is_avatar())
 }
 
+/// A copy of the sprite `r` refers to (a static sprite is its type's template at its position).
+#[inline]
+pub(crate) fn sprite(def: &GameDef, st: &State, r: u32) -> Sprite {
+    if r & STATIC != 0 {
+        let k = (r & !STATIC) as usize;
+        let ss = &def.statics[k];
+        let mut s = def.types[ss.ty as usize].template;
+        s.x = ss.x;
+        s.y = ss.y;
+        s.lx = ss.x;
+        s.ly = ss.y;
+        s.id = ss.id;
+        if st.static_is_killed(k) {
+            s.flags |= Sprite::KILLED;
+        }
+        s
+    } else {
+        st.sprites[r as usize]
+    }
+}
+
+/// The sprite `r` refers to, for writing. Static sprites are never written (the compiler only makes types
+/// static when no effect modifies them); a write aimed at one lands in a dummy.
+#[inline]
+fn sprite_mut(st: &mut State, r: u32) -> &mut Sprite {
+    if r & STATIC != 0 {
+        st.dummy = Sprite::default();
+        &mut st.dummy
+    } else {
+        &mut st.sprites[r as usize]
+    }
+}
+
+/// The rectangle of sprite `r`.
+#[inline]
+fn rect(def: &GameDef, st: &State, r: u32) -> (i32, i32, i32, i32) {
+    if r & STATIC != 0 {
+        let ss = &def.statics[(r & !STATIC) as usize];
+        (ss.x, ss.y, def.block_size, def.block_size)
+    } else {
+        let s = &st.sprites[r as usize];
+        (s.x, s.y, s.w, s.h)
+    }
+}
+
+#[inline]
+fn rects_intersect(a: (i32, i32, i32, i32), b: (i32, i32, i32, i32)) -> bool {
+    a.2 > 0 && a.3 > 0 && b.2 > 0 && b.3 > 0 && a.0 < b.0 + b.2 && b.0 < a.0 + a.2 && a.1 < b.1 + b.3 && b.1 < a.1 + a.3
+}
+
+#[inline]
+fn is_killed(st: &State, r: u32) -> bool {
+    if r & STATIC != 0 {
+        st.static_is_killed((r & !STATIC) as usize)
+    } else {
+        st.sprites[r as usize].has(Sprite::KILLED)
+    }
+}
+
+/// Appends type `t`'s own sprite group (static sprites first, then moving ones, each in creation order).
+pub(crate) fn group_into(def: &GameDef, st: &State, t: u16, out: &mut Vec<u32>) {
+    if st.static_live[t as usize] > 0 {
+        for k in def.static_off[t as usize]..def.static_off[t as usize + 1] {
+            if st.static_is_alive(k as usize) {
+                out.push(STATIC | k);
+            }
+        }
+    }
+    out.extend_from_slice(st.of_type(t));
+}
+
+/// The size of type `t`'s own group.
+#[inline]
+pub(crate) fn group_len(st: &State, t: u16) -> usize {
+    st.static_live[t as usize] as usize + st.type_len(t)
+}
+
+/// The `n`th sprite of type `t`'s own group.
+fn group_nth(def: &GameDef, st: &State, t: u16, n: usize) -> u32 {
+    let live = st.static_live[t as usize] as usize;
+    if n < live {
+        let mut seen = 0;
+        for k in def.static_off[t as usize]..def.static_off[t as usize + 1] {
+            if st.static_is_alive(k as usize) {
+                if seen == n {
+                    return STATIC | k;
+                }
+                seen += 1;
+            }
+        }
+        NONE
+    } else {
+        st.type_nth(t, n - live)
+    }
+}
+
 /// GVGAI `getNumSprites`: sprites of `t` and its subtypes.
 fn num_sprites(def: &GameDef, st: &State, t: u16) -> usize {
-    def.types[t as usize].subtypes.iter().map(|&s| st.type_len(s)).sum()
+    def.types[t as usize].subtypes.iter().map(|&s| group_len(st, s)).sum()
 }
 
 /// GVGAI `addSprite`: refuses beyond the sprite limit or when a singleton (or singleton parent) exists.
@@ -118,6 +269,12 @@ pub(crate) fn add_sprite(def: &GameDef, st: &mut State, ty: u16, x: f64, y: f64,
 
 /// GVGAI `killSprite`: an avatar not killed by a transform is only disabled.
 fn kill(def: &GameDef, st: &mut State, i: u32, transformed: bool) {
+    if i & STATIC != 0 {
+        let k = (i & !STATIC) as usize;
+        st.static_killed[k >> 6] |= 1 << (k & 63);
+        st.any_killed = true;
+        return;
+    }
     let s = &mut st.sprites[i as usize];
     if !transformed && def.types[s.ty as usize].class.is_some_and(|c| c.is_avatar()) {
         s.set(Sprite::DISABLED, true);
@@ -226,9 +383,18 @@ fn chaser_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore) {
     let mut targets = std::mem::take(&mut st.scratch_targets);
     targets.clear();
     let mut best = f64::MAX;
-    let mut consider = |st: &State, j: u32, targets: &mut Vec<u32>| {
-        let s = &st.sprites[j as usize];
-        let d = manhattan(me.x, me.y, s.x, s.y);
+    let mut group = std::mem::take(&mut st.scratch_group);
+    group.clear();
+    if group_len(st, target) > 0 {
+        group_into(def, st, target, &mut group);
+    } else {
+        for &sub in &def.types[target as usize].subtypes {
+            group_into(def, st, sub, &mut group);
+        }
+    }
+    for &j in &group {
+        let (x, y, _, _) = rect(def, st, j);
+        let d = manhattan(me.x, me.y, x, y);
         if d < best {
             best = d;
             targets.clear();
@@ -236,28 +402,18 @@ fn chaser_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore) {
         } else if d == best {
             targets.push(j);
         }
-    };
-    if st.type_len(target) > 0 {
-        for &j in st.of_type(target) {
-            consider(st, j, &mut targets);
-        }
-    } else {
-        for &sub in &def.types[target as usize].subtypes {
-            for &j in st.of_type(sub) {
-                consider(st, j, &mut targets);
-            }
-        }
     }
+    st.scratch_group = group;
     let mut dirs = std::mem::take(&mut st.scratch_dirs);
     dirs.clear();
     for &j in &targets {
-        let t = &st.sprites[j as usize];
-        let dist = manhattan(me.x, me.y, t.x, t.y);
+        let (tx, ty, _, _) = rect(def, st, j);
+        let dist = manhattan(me.x, me.y, tx, ty);
         if p.max_distance != -1.0 && dist > p.max_distance as f32 as f64 {
             continue;
         }
         for d in Dir::BASE {
-            let nd = manhattan(me.x + d.x as i32, me.y + d.y as i32, t.x, t.y);
+            let nd = manhattan(me.x + d.x as i32, me.y + d.y as i32, tx, ty);
             if (p.fleeing && dist < nd) || (!p.fleeing && dist > nd) {
                 dirs.push(d);
             }
@@ -542,37 +698,70 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
             }
         }
     }
-    // Pair effects, grouped by pair in order of first definition.
+    // Pair effects, grouped by pair in order of first definition. The second list is a snapshot of the
+    // groups when the effect starts: moving sprites by their count then, static ones through the cell grid.
     let mut first = std::mem::take(&mut st.scratch_a);
-    let mut second = std::mem::take(&mut st.scratch_b);
     let mut hits = std::mem::take(&mut st.scratch_hits);
+    let mut lens = std::mem::take(&mut st.scratch_lens);
+    let bs = def.block_size;
+    let (gw, gh) = (def.grid.0 as i32, def.grid.1 as i32);
     for (a, b, efs) in &def.pairs {
+        let subs_b = &def.types[*b as usize].subtypes;
         for &e in efs {
             first.clear();
             for &sub in &def.types[*a as usize].subtypes {
-                first.extend_from_slice(st.of_type(sub));
+                group_into(def, st, sub, &mut first);
             }
             if first.is_empty() {
                 continue;
             }
-            second.clear();
-            for &sub in &def.types[*b as usize].subtypes {
-                second.extend_from_slice(st.of_type(sub));
+            lens.clear();
+            let mut any_second = false;
+            let mut any_static = false;
+            for &sub in subs_b {
+                lens.push(st.type_len(sub) as u32);
+                any_second |= st.type_len(sub) > 0 || st.static_live[sub as usize] > 0;
+                any_static |= st.static_live[sub as usize] > 0;
             }
-            if second.is_empty() {
+            if !any_second {
                 continue;
             }
             for &s1 in &first {
                 hits.clear();
-                let r1 = st.sprites[s1 as usize];
-                for &s2 in &second {
-                    if s1 != s2 && r1.intersects(&st.sprites[s2 as usize]) {
-                        hits.push(s2);
+                let r1 = rect(def, st, s1);
+                for (rank, &sub) in subs_b.iter().enumerate() {
+                    if any_static && st.static_live[sub as usize] > 0 && r1.2 > 0 && r1.3 > 0 {
+                        let cx0 = r1.0.div_euclid(bs).max(0);
+                        let cx1 = (r1.0 + r1.2 - 1).div_euclid(bs).min(gw - 1);
+                        let cy0 = r1.1.div_euclid(bs).max(0);
+                        let cy1 = (r1.1 + r1.3 - 1).div_euclid(bs).min(gh - 1);
+                        for cy in cy0..=cy1 {
+                            for cx in cx0..=cx1 {
+                                let c = (cy * gw + cx) as usize;
+                                for &k in &def.static_cells[def.cell_off[c] as usize..def.cell_off[c + 1] as usize] {
+                                    let ss: &StaticSprite = &def.statics[k as usize];
+                                    let r = STATIC | k;
+                                    if ss.ty == sub
+                                        && r != s1
+                                        && st.static_is_alive(k as usize)
+                                        && rects_intersect(r1, (ss.x, ss.y, bs, bs))
+                                    {
+                                        hits.push(r);
+                                    }
+                                }
+                            }
+                        }
+                    }
+                    let n = lens[rank] as usize;
+                    for k in 0..n {
+                        let s2 = st.type_nth(sub, k);
+                        if s1 != s2 && rects_intersect(r1, rect(def, st, s2)) {
+                            hits.push(s2);
+                        }
                     }
                 }
                 for &s2 in &hits {
-                    let a1 = &st.sprites[s1 as usize];
-                    if !a1.has(Sprite::KILLED) && a1.intersects(&st.sprites[s2 as usize]) {
+                    if !is_killed(st, s1) && rects_intersect(rect(def, st, s1), rect(def, st, s2)) {
                         let sc = run_effect(def, st, e, s1, s2, rng);
                         st.score += sc;
                     }
@@ -581,8 +770,8 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
         }
     }
     st.scratch_a = first;
-    st.scratch_b = second;
     st.scratch_hits = hits;
+    st.scratch_lens = lens;
 }
 
 /// Runs one effect on (s1, s2) (`NONE` for EOS/TIME) and returns the score it adds.
@@ -595,11 +784,11 @@ fn run_effect(def: &GameDef, st: &mut State, e: usize, s1: u32, s2: u32, rng: &m
 
 fn transform_into(def: &GameDef, st: &mut State, n: Option<u32>, s1: u32, s2: u32, kill_second: bool, force: bool) {
     let Some(n) = n else { return };
-    let old = st.sprites[s1 as usize];
+    let old = sprite(def, st, s1);
     {
-        let new_oriented = props(def, &st.sprites[n as usize]).is_oriented;
+        let new_oriented = props(def, &sprite(def, st, n)).is_oriented;
         let old_oriented = props(def, &old).is_oriented;
-        let ns = &mut st.sprites[n as usize];
+        let ns = sprite_mut(st, n);
         if force || (new_oriented && old_oriented && ns.ori.is_none()) {
             ns.ori = old.ori;
         }
@@ -610,18 +799,18 @@ fn transform_into(def: &GameDef, st: &mut State, n: Option<u32>, s1: u32, s2: u3
     }
     for (slot, &res) in def.resource_slots.iter().enumerate() {
         if old.res[slot] != i32::MIN {
-            modify_resource(def, &mut st.sprites[n as usize], res, old.res[slot]);
+            modify_resource(def, sprite_mut(st, n), res, old.res[slot]);
         }
     }
     let mut transformed = true;
     if is_avatar_sprite(def, &old) {
-        if is_avatar_sprite(def, &st.sprites[n as usize]) {
+        if is_avatar_sprite(def, &sprite(def, st, n)) {
             st.avatar = n;
         } else {
             transformed = false;
         }
     }
-    st.sprites[n as usize].hp = old.hp;
+    sprite_mut(st, n).hp = old.hp;
     kill(def, st, s1, transformed);
     if kill_second && s2 != NONE {
         kill(def, st, s2, true);
@@ -682,37 +871,37 @@ fn execute(
             kill(def, st, s2, false);
         }
         KillAll { itype } => {
-            for k in 0..st.type_len(*itype) {
-                let i = st.type_nth(*itype, k);
+            for k in 0..group_len(st, *itype) {
+                let i = group_nth(def, st, *itype, k);
                 kill(def, st, i, false);
             }
         }
         StepBack { pixel_perfect: pp } => {
-            let a = st.sprites[s1 as usize];
-            let r =
-                if *pp && s2 != NONE { pixel_perfect(&a, &st.sprites[s2 as usize]) } else { (a.lx, a.ly, a.lw, a.lh) };
-            let s = &mut st.sprites[s1 as usize];
+            let a = sprite(def, st, s1);
+            let r = if *pp && s2 != NONE { pixel_perfect(&a, &sprite(def, st, s2)) } else { (a.lx, a.ly, a.lw, a.lh) };
+            let s = sprite_mut(st, s1);
             (s.x, s.y, s.w, s.h) = r;
         }
         TransformTo { itype, kill_second, force_orientation } => {
-            let a = st.sprites[s1 as usize];
+            let a = sprite(def, st, s1);
             if !a.has(Sprite::DISABLED) {
                 let n = add_sprite(def, st, *itype, a.x as f64, a.y as f64, false);
                 transform_into(def, st, n, s1, s2, *kill_second, *force_orientation);
             }
         }
         TransformToAll { itype, itype_to, kill_second, force_orientation } => {
-            let mut k = 0;
-            while k < st.type_len(*itype) {
-                let i = st.type_nth(*itype, k);
-                k += 1;
-                let a = st.sprites[i as usize];
+            let mut group = std::mem::take(&mut st.scratch_group);
+            group.clear();
+            group_into(def, st, *itype, &mut group);
+            for &i in &group {
+                let a = sprite(def, st, i);
                 let n = add_sprite(def, st, *itype_to, a.x as f64, a.y as f64, true);
                 transform_into(def, st, n, i, s2, *kill_second, *force_orientation);
             }
+            st.scratch_group = group;
         }
         TurnAround => {
-            let s = &mut st.sprites[s1 as usize];
+            let s = sprite_mut(st, s1);
             (s.x, s.y, s.w, s.h) = (s.lx, s.ly, s.lw, s.lh);
             let p = props(def, s);
             s.lastmove = p.cooldown;
@@ -722,15 +911,15 @@ fn execute(
             s.ori = Dir { x: -s.ori.x, y: -s.ori.y };
         }
         ReverseDirection => {
-            let s = &mut st.sprites[s1 as usize];
+            let s = sprite_mut(st, s1);
             s.ori = Dir { x: -s.ori.x, y: -s.ori.y };
         }
         FlipDirection => {
-            st.sprites[s1 as usize].ori = Dir::BASE[rng.java_next_int(4) as usize];
+            sprite_mut(st, s1).ori = Dir::BASE[rng.java_next_int(4) as usize];
         }
         WrapAround { offset } => {
             let (sw, sh) = def.screen_size();
-            let s = &mut st.sprites[s1 as usize];
+            let s = sprite_mut(st, s1);
             if s.ori.x > 0.0 {
                 s.x = (offset * s.w as f64) as i32;
             } else if s.ori.x < 0.0 {
@@ -749,13 +938,13 @@ fn execute(
                 }
                 for k in 0..st.type_len(t) {
                     let i = st.type_nth(t, k);
-                    let s = &mut st.sprites[i as usize];
+                    let s = sprite_mut(st, i);
                     (s.x, s.y, s.w, s.h) = (s.lx, s.ly, s.lw, s.lh);
                 }
             }
         }
         BounceForward => {
-            let b = st.sprites[s2 as usize];
+            let b = sprite(def, st, s2);
             let ld = b.last_direction();
             let mut d = ld.normalised();
             if ld.x * b.ori.x < 0.0 {
@@ -765,60 +954,60 @@ fn execute(
                 d.y = -d.y;
             }
             let speed = props(def, &b).speed;
-            let s = &mut st.sprites[s1 as usize];
+            let s = sprite_mut(st, s1);
             active_movement(def, s, d, speed);
             s.ori = d;
         }
         ChangeResource { resource, value, kill_resource } => {
             let slot = def.resource_slot_of[*resource as usize];
-            let n = st.sprites[s1 as usize].amount(slot);
+            let n = sprite(def, st, s1).amount(slot);
             if n + value > def.resource_limit[*resource as usize] {
                 return false;
             }
-            modify_resource(def, &mut st.sprites[s1 as usize], *resource, *value);
+            modify_resource(def, sprite_mut(st, s1), *resource, *value);
             if *kill_resource {
                 kill(def, st, s2, true);
             }
         }
         CollectResource { kill_resource } => {
-            let a = st.sprites[s1 as usize];
+            let a = sprite(def, st, s1);
             let p = props(def, &a);
             if !p.is_resource {
                 return true;
             }
             let rt = a.ty;
             let slot = def.resource_slot_of[rt as usize];
-            let n = st.sprites[s2 as usize].amount(slot);
+            let n = sprite(def, st, s2).amount(slot);
             let lim = def.resource_limit[rt as usize];
             if n >= lim {
                 return false;
             }
             let topup = p.value.min(lim - n);
-            modify_resource(def, &mut st.sprites[s2 as usize], rt, topup);
+            modify_resource(def, sprite_mut(st, s2), rt, topup);
             if *kill_resource {
                 kill(def, st, s1, true);
             }
         }
         KillIfOtherHasMore { resource, limit, subtract } => {
             let slot = def.resource_slot_of[*resource as usize];
-            if st.sprites[s2 as usize].amount(slot) < *limit {
+            if sprite(def, st, s2).amount(slot) < *limit {
                 return false;
             }
             kill(def, st, s1, false);
             if *subtract {
-                modify_resource(def, &mut st.sprites[s2 as usize], *resource, -*limit);
+                modify_resource(def, sprite_mut(st, s2), *resource, -*limit);
             }
         }
         KillIfHasMore { resource, limit } => {
             let slot = def.resource_slot_of[*resource as usize];
-            if st.sprites[s1 as usize].amount(slot) < *limit {
+            if sprite(def, st, s1).amount(slot) < *limit {
                 return false;
             }
             kill(def, st, s1, false);
         }
         KillIfHasLess { resource, limit } => {
             let slot = def.resource_slot_of[*resource as usize];
-            if st.sprites[s1 as usize].amount(slot) > *limit {
+            if sprite(def, st, s1).amount(slot) > *limit {
                 return false;
             }
             kill(def, st, s1, false);
@@ -828,15 +1017,15 @@ fn execute(
                 return false;
             }
             let slot = def.resource_slot_of[*resource as usize];
-            let a = st.sprites[s1 as usize];
+            let a = sprite(def, st, s1);
             if a.amount(slot) < *limit {
                 return false;
             }
             add_sprite(def, st, *itype, a.x as f64, a.y as f64, false);
-            modify_resource(def, &mut st.sprites[s1 as usize], *resource, -*spend);
+            modify_resource(def, sprite_mut(st, s1), *resource, -*spend);
         }
         AddHealthPoints { value, kill_second } => {
-            let s = &mut st.sprites[s1 as usize];
+            let s = sprite_mut(st, s1);
             let lim = def.types[s.ty as usize].props.limit_hp;
             if s.hp + value >= lim {
                 return false;
@@ -850,7 +1039,7 @@ fn execute(
             }
         }
         AddHealthPointsToMax { value, kill_second } => {
-            let s = &mut st.sprites[s1 as usize];
+            let s = sprite_mut(st, s1);
             let lim = def.types[s.ty as usize].props.limit_hp;
             s.hp = if s.hp + value < lim { s.hp + value } else { lim };
             if s.hp > s.max_hp {
@@ -864,15 +1053,15 @@ fn execute(
             let mut target = s1;
             if let Some(t) = itype {
                 for &sub in &def.types[*t as usize].subtypes {
-                    if st.type_len(sub) > 0 {
-                        target = st.type_nth(sub, 0);
+                    if group_len(st, sub) > 0 {
+                        target = group_nth(def, st, sub, 0);
                     }
                 }
             }
             if target == NONE {
                 return true;
             }
-            let s = &mut st.sprites[target as usize];
+            let s = sprite_mut(st, target);
             s.hp -= value;
             if s.hp <= *limit {
                 kill(def, st, target, false);
@@ -880,7 +1069,7 @@ fn execute(
             }
         }
         TeleportToExit => {
-            let b = st.sprites[s2 as usize];
+            let b = sprite(def, st, s2);
             let pb = props(def, &b);
             let has_itype = matches!(
                 class_of(def, &b),
@@ -895,12 +1084,12 @@ fn execute(
                 )
             );
             let Some(dest) = pb.itype.filter(|_| has_itype) else { return true };
-            let n = st.type_len(dest);
+            let n = group_len(st, dest);
             if n > 0 {
-                let j = st.type_nth(dest, rng.java_next_int(n as i32) as usize);
-                let d = st.sprites[j as usize];
+                let j = group_nth(def, st, dest, rng.java_next_int(n as i32) as usize);
+                let d = sprite(def, st, j);
                 let d_oriented = props(def, &d).is_oriented;
-                let s = &mut st.sprites[s1 as usize];
+                let s = sprite_mut(st, s1);
                 (s.x, s.y, s.w, s.h) = (d.x, d.y, d.w, d.h);
                 s.lastmove = 0;
                 if d_oriented {
@@ -911,14 +1100,14 @@ fn execute(
             }
         }
         CloneSprite => {
-            let a = st.sprites[s1 as usize];
+            let a = sprite(def, st, s1);
             add_sprite(def, st, a.ty, a.x as f64, a.y as f64, false);
         }
         Spawn { itype } => {
             if rng.java_next_double() >= prob {
                 return true;
             }
-            let a = st.sprites[s1 as usize];
+            let a = sprite(def, st, s1);
             add_sprite(def, st, *itype, a.x as f64, a.y as f64, false);
         }
     }
@@ -930,12 +1119,29 @@ fn clear_all(def: &GameDef, st: &mut State) {
         return;
     }
     st.any_killed = false;
+    for wi in 0..st.static_killed.len() {
+        let killed = st.static_killed[wi] & st.static_alive[wi];
+        if killed == 0 {
+            continue;
+        }
+        let mut bits = killed;
+        while bits != 0 {
+            let k = wi * 64 + bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            st.static_live[def.statics[k].ty as usize] -= 1;
+            st.num_sprites -= 1;
+        }
+        st.static_alive[wi] &= !killed;
+        st.static_killed[wi] = 0;
+    }
     let mut w = 0usize;
     let mut avatar = NONE;
+    let mut removed = false;
     for r in 0..st.sprites.len() {
         let s = st.sprites[r];
         if s.has(Sprite::KILLED) {
             st.num_sprites -= 1;
+            removed = true;
             continue;
         }
         if r as u32 == st.avatar {
@@ -944,15 +1150,18 @@ fn clear_all(def: &GameDef, st: &mut State) {
         st.sprites[w] = s;
         w += 1;
     }
-    st.sprites.truncate(w);
-    st.avatar = avatar;
-    st.rebuild_order(def.types.len());
+    if removed {
+        st.sprites.truncate(w);
+        st.avatar = avatar;
+        st.rebuild_order(def.types.len());
+    }
 }
 
 /// Live (not disabled) sprites of `t` and its subtypes, as GVGAI's SpriteCounter counts them.
 pub(crate) fn live_count(def: &GameDef, st: &State, t: u16) -> i32 {
     let mut n = 0;
     for &sub in &def.types[t as usize].subtypes {
+        n += st.static_live[sub as usize] as i32;
         for &i in st.of_type(sub) {
             if !st.sprites[i as usize].has(Sprite::DISABLED) {
                 n += 1;

@@ -95,8 +95,9 @@ pub enum Category {
 impl VgdlGame {
     /// Compiles a parsed game and level.
     pub fn new(ast: &GameAst, level: &LevelText) -> Result<VgdlGame, VgdlError> {
-        let def = GameDef::compile(ast, level)?;
-        let initial = engine::initial_state(&def);
+        let mut def = GameDef::compile(ast, level)?;
+        let mut initial = engine::initial_state(&def);
+        engine::split_statics(&mut def, &mut initial);
         let name = ast.file.rsplit('/').next().unwrap_or(&ast.file).trim_end_matches(".txt").to_string();
         Ok(VgdlGame { def: Arc::new(def), initial: Arc::new(initial), name })
     }
@@ -181,11 +182,20 @@ impl VgdlGame {
     /// Live sprites in draw order (GVGAI `spriteOrder`, creation order within a type), disabled ones left out.
     pub fn sprites<'a>(&'a self, state: &'a State) -> impl Iterator<Item = SpriteView> + 'a {
         self.def.sprite_order.iter().flat_map(move |&t| {
-            state.of_type(t).iter().filter_map(move |&i| {
-                let s = &state.sprites[i as usize];
+            let mut group = Vec::new();
+            engine::group_into(&self.def, state, t, &mut group);
+            group.into_iter().filter_map(move |r| {
+                let s = engine::sprite(&self.def, state, r);
                 (!s.has(Sprite::DISABLED)).then_some(SpriteView { type_id: s.ty, x: s.x, y: s.y, w: s.w, h: s.h })
             })
         })
+    }
+
+    /// Live (not disabled) sprites of type `t` alone, as the trace's `n` counts them.
+    pub fn count_own(&self, state: &State, t: u16) -> usize {
+        let mut group = Vec::new();
+        engine::group_into(&self.def, state, t, &mut group);
+        group.into_iter().filter(|&r| !engine::sprite(&self.def, state, r).has(Sprite::DISABLED)).count()
     }
 
     /// The avatar's top-left corner in pixels, if there is an avatar.
@@ -237,14 +247,15 @@ impl VgdlGame {
             if td.hidden || td.class.is_none() || self.category(t) != category {
                 continue;
             }
-            if state.type_len(t) == 0 && self.initial.type_len(t) == 0 {
+            if engine::group_len(state, t) == 0 && engine::group_len(&self.initial, t) == 0 {
                 continue;
             }
-            let mut list: Vec<Observed> = state
-                .of_type(t)
+            let mut group = Vec::new();
+            engine::group_into(&self.def, state, t, &mut group);
+            let mut list: Vec<Observed> = group
                 .iter()
-                .map(|&i| {
-                    let s = &state.sprites[i as usize];
+                .map(|&r| {
+                    let s = engine::sprite(&self.def, state, r);
                     let (dx, dy) = (s.x as f64 - rx, s.y as f64 - ry);
                     Observed { type_id: t, x: s.x, y: s.y, sq_dist: dx * dx + dy * dy }
                 })

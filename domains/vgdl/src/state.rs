@@ -11,6 +11,8 @@ pub const MAX_RESOURCES: usize = 8;
 pub const NO_RES: u8 = u8::MAX;
 /// "No sprite" in index fields.
 pub const NONE: u32 = u32::MAX;
+/// Marks a sprite reference into `GameDef::statics` (the rest is the static index).
+pub const STATIC: u32 = 1 << 31;
 
 /// One sprite: GVGAI's `VGDLSprite` fields that change during play.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -155,9 +157,18 @@ pub struct State {
     pub(crate) time_queue: Vec<(i32, u16)>,
     /// Whether a sprite was put on the kill list this tick.
     pub(crate) any_killed: bool,
+    /// One bit per static sprite (`GameDef::statics`): still in the game.
+    pub(crate) static_alive: Vec<u64>,
+    /// One bit per static sprite: on the kill list this tick.
+    pub(crate) static_killed: Vec<u64>,
+    /// Static sprites still alive, per type.
+    pub(crate) static_live: Vec<u32>,
+    /// Receives writes aimed at a static sprite (none happen for types the compiler marks static).
+    pub(crate) dummy: Sprite,
+    pub(crate) scratch_group: Vec<u32>,
+    pub(crate) scratch_lens: Vec<u32>,
     /// Scratch buffers for one tick (not part of the logical state).
     pub(crate) scratch_a: Vec<u32>,
-    pub(crate) scratch_b: Vec<u32>,
     pub(crate) scratch_hits: Vec<u32>,
     pub(crate) scratch_dirs: Vec<Dir>,
     pub(crate) scratch_targets: Vec<u32>,
@@ -184,6 +195,9 @@ impl Clone for State {
         self.num_sprites = o.num_sprites;
         self.time_queue.clone_from(&o.time_queue);
         self.any_killed = o.any_killed;
+        self.static_alive.clone_from(&o.static_alive);
+        self.static_killed.clone_from(&o.static_killed);
+        self.static_live.clone_from(&o.static_live);
     }
 }
 
@@ -241,6 +255,18 @@ impl State {
         idx
     }
 
+    /// Whether static sprite `k` is alive.
+    #[inline]
+    pub(crate) fn static_is_alive(&self, k: usize) -> bool {
+        self.static_alive[k >> 6] & (1 << (k & 63)) != 0
+    }
+
+    /// Whether static sprite `k` is on the kill list.
+    #[inline]
+    pub(crate) fn static_is_killed(&self, k: usize) -> bool {
+        self.static_killed[k >> 6] & (1 << (k & 63)) != 0
+    }
+
     /// The avatar sprite, if there is one.
     pub fn avatar(&self) -> Option<&Sprite> {
         self.sprites.get(self.avatar as usize)
@@ -266,7 +292,8 @@ impl State {
         self.winner
     }
 
-    /// Every sprite still in the game, in creation order (disabled ones included; check [`Sprite::DISABLED`]).
+    /// The moving (non-static) sprites, in creation order (disabled ones included; check [`Sprite::DISABLED`]).
+    /// Static scenery lives in the game definition; use `VgdlGame::sprites` for everything.
     pub fn sprites(&self) -> &[Sprite] {
         &self.sprites
     }

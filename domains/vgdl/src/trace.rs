@@ -5,7 +5,7 @@
 use std::fmt::Write;
 
 use crate::game::{VgdlGame, actions};
-use crate::state::{Sprite, State, Winner};
+use crate::state::{State, Winner};
 
 /// Produces trace lines; remembers what it last wrote, because `avt` and `n` appear only when they change.
 #[derive(Clone, Debug, Default)]
@@ -86,7 +86,7 @@ impl Tracer {
         }
         self.counts.clear();
         for &t in &def.leaf_order {
-            let n = state.of_type(t).iter().filter(|&&i| !state.sprites()[i as usize].has(Sprite::DISABLED)).count();
+            let n = game.count_own(state, t);
             self.counts.push(n as i32);
         }
         if !self.started || self.counts != self.prev_counts {
