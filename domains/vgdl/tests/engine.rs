@@ -1,0 +1,276 @@
+//! Golden tests of the engine on small hand-made games: one per mechanism, checked against GVGAI's rules
+//! (`ENGINE-NOTES.md` §4), plus located load errors and the `simple-state` evaluator.
+
+use rhea_core::{Game, Outcome};
+use rhea_vgdl::{JavaRandom, State, Tracer, VgdlGame, actions};
+
+fn game(text: &str, level: &str) -> VgdlGame {
+    match VgdlGame::from_sources(text, "test.txt", level, "test_lvl0.txt") {
+        Ok(g) => g,
+        Err(e) => panic!("test game does not load: {e}"),
+    }
+}
+
+fn load_err(text: &str, level: &str) -> String {
+    match VgdlGame::from_sources(text, "bad.txt", level, "bad_lvl0.txt") {
+        Ok(_) => panic!("expected a load error"),
+        Err(e) => e.to_string(),
+    }
+}
+
+/// Plays `acts` (then NIL) for `ticks` ticks and returns every state, the initial one first.
+fn play(g: &VgdlGame, acts: &[u32], ticks: usize, seed: i64) -> Vec<State> {
+    let mut rng = JavaRandom::new(seed);
+    let mut s = g.initial_state(&mut rng);
+    let mut out = vec![s.clone()];
+    for t in 0..ticks {
+        g.advance(&mut s, acts.get(t).copied().unwrap_or(actions::NIL), &mut rng);
+        out.push(s.clone());
+    }
+    out
+}
+
+fn count(g: &VgdlGame, s: &State, name: &str) -> usize {
+    let t = g.def().type_id(name).expect("type exists");
+    g.count_own(s, t)
+}
+
+fn xs_of(g: &VgdlGame, s: &State, name: &str) -> Vec<(i32, i32)> {
+    let t = g.def().type_id(name).expect("type exists");
+    g.sprites(s).filter(|v| v.type_id == t).map(|v| (v.x, v.y)).collect()
+}
+
+#[test]
+fn fractional_speed_truncates_and_cooldown_spaces_moves() {
+    // 10 px cells: speed 0.55 moves (int)(0.55*10) = 5 px; cooldown 2 allows a move every 2nd tick; the first
+    // passive update is skipped.
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    rock > Missile orientation=RIGHT speed=0.55 cooldown=2\n  LevelMapping\n    r > rock\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "r         \n  A       \n",
+    );
+    let states = play(&g, &[], 6, 1);
+    let xs: Vec<i32> = states.iter().map(|s| xs_of(&g, s, "rock")[0].0).collect();
+    assert_eq!(xs, [0, 0, 5, 5, 10, 10, 15]);
+}
+
+#[test]
+fn step_back_keeps_the_avatar_out_of_walls() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n  InteractionSet\n    avatar wall > stepBack\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "wwww\nwA w\nwwww\n",
+    );
+    let states = play(&g, &[actions::RIGHT, actions::RIGHT, actions::UP], 3, 1);
+    let pos: Vec<_> = states.iter().map(|s| g.avatar_position(s).unwrap()).collect();
+    assert_eq!(pos, [(10, 10), (20, 10), (20, 10), (20, 10)]);
+}
+
+#[test]
+fn kill_both_removes_both_and_scores() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    box > Immovable\n    shot > Missile orientation=RIGHT\n  InteractionSet\n    shot box > killBoth scoreChange=3\n  LevelMapping\n    b > box\n    s > shot\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "s b \n A  \n",
+    );
+    let states = play(&g, &[], 3, 1);
+    let counts: Vec<_> = states.iter().map(|s| (count(&g, s, "shot"), count(&g, s, "box"), s.score())).collect();
+    // Tick 0: first passive tick skipped; tick 1: at x=10; tick 2: reaches the box at x=20.
+    assert_eq!(counts, [(1, 1, 0.0), (1, 1, 0.0), (1, 1, 0.0), (0, 0, 3.0)]);
+}
+
+#[test]
+fn transform_to_hands_the_avatar_over() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    avatar > MovingAvatar\n      nokey >\n      withkey >\n    key > Immovable\n  InteractionSet\n    nokey key > transformTo stype=withkey scoreChange=2\n    key avatar > killSprite\n  LevelMapping\n    A > nokey\n    k > key\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "Ak  \n",
+    );
+    let states = play(&g, &[actions::RIGHT], 2, 1);
+    let names = g.type_names();
+    let avt: Vec<_> = states.iter().map(|s| names[g.avatar_type(s).unwrap() as usize]).collect();
+    assert_eq!(avt, ["nokey", "withkey", "withkey"]);
+    assert_eq!(states[1].score(), 2.0);
+    assert_eq!(count(&g, &states[1], "key"), 0);
+    assert_eq!(g.avatar_position(&states[1]), Some((10, 0)));
+    let mut tracer = Tracer::new();
+    let first = tracer.line(&g, &states[0]);
+    let second = tracer.line(&g, &states[1]);
+    assert!(first.contains("\"avt\":\"nokey\"") && second.contains("\"avt\":\"withkey\""), "{second}");
+}
+
+#[test]
+fn bounce_forward_pushes_and_undo_all_rewinds() {
+    // The avatar pushes the box right; pushing it into the wall undoes every move of that tick.
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    box > Passive\n  InteractionSet\n    avatar wall > stepBack\n    box avatar > bounceForward\n    box wall > undoAll\n  LevelMapping\n    b > box\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "wwwwww\nwAb  w\nwwwwww\n",
+    );
+    let r = actions::RIGHT;
+    let states = play(&g, &[r, r, r, r], 4, 1);
+    let boxes: Vec<_> = states.iter().map(|s| xs_of(&g, s, "box")[0].0).collect();
+    let avatar: Vec<_> = states.iter().map(|s| g.avatar_position(s).unwrap().0).collect();
+    assert_eq!(boxes, [20, 30, 40, 40, 40]);
+    assert_eq!(avatar, [10, 20, 30, 30, 30]);
+}
+
+#[test]
+fn spawn_point_timing_follows_start_plus_tick() {
+    // cooldown 3, first update at tick 0: spawns at ticks 0 and 3, then dies after `total` spawns.
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    egg > SpawnPoint stype=chick cooldown=3 total=2\n    chick > Immovable\n  LevelMapping\n    e > egg\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "e  A\n",
+    );
+    let states = play(&g, &[], 5, 1);
+    let chicks: Vec<_> = states.iter().map(|s| count(&g, s, "chick")).collect();
+    let eggs: Vec<_> = states.iter().map(|s| count(&g, s, "egg")).collect();
+    assert_eq!(chicks, [0, 1, 1, 1, 2, 2]);
+    assert_eq!(eggs, [1, 1, 1, 1, 0, 0]);
+}
+
+#[test]
+fn time_effects_run_at_tick_zero_then_every_timer_ticks() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    avatar > MovingAvatar healthPoints=10\n  InteractionSet\n    avatar TIME > subtractHealthPoints timer=5 repeating=True\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "A \n",
+    );
+    let states = play(&g, &[], 11, 1);
+    let hp: Vec<_> = states.iter().map(|s| g.avatar_health(s).unwrap()).collect();
+    assert_eq!(hp, [10, 9, 9, 9, 9, 9, 8, 8, 8, 8, 8, 7]);
+}
+
+#[test]
+fn chaser_moves_towards_its_target() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    dog > Chaser stype=avatar\n  TerminationSet\n    Timeout limit=100 win=False\n  LevelMapping\n    d > dog\n",
+        "d    A\n",
+    );
+    let states = play(&g, &[], 3, 1);
+    let xs: Vec<_> = states.iter().map(|s| xs_of(&g, s, "dog")[0].0).collect();
+    assert_eq!(xs, [0, 10, 20, 30]);
+}
+
+#[test]
+fn the_first_termination_that_fires_wins() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    coin > Immovable\n  InteractionSet\n    coin avatar > killSprite\n  LevelMapping\n    c > coin\n  TerminationSet\n    SpriteCounter stype=coin limit=0 win=False\n    SpriteCounter stype=coin limit=0 win=True\n",
+        "Ac\n",
+    );
+    let states = play(&g, &[actions::RIGHT], 1, 1);
+    let last = &states[1];
+    assert!(g.is_over(last));
+    assert_eq!(g.outcome(last), Outcome::Loss);
+}
+
+#[test]
+fn the_game_is_lost_when_tick_2000_ends() {
+    let g = game("BasicGame square_size=10\n  SpriteSet\n  TerminationSet\n    Timeout limit=5000 win=True\n", "A\n");
+    let mut rng = JavaRandom::new(3);
+    let mut s = g.initial_state(&mut rng);
+    let mut calls = 0;
+    while !g.is_over(&s) {
+        g.advance(&mut s, actions::NIL, &mut rng);
+        calls += 1;
+    }
+    assert_eq!(calls, 2001);
+    assert_eq!(s.game_tick(), 2000);
+    assert_eq!(g.outcome(&s), Outcome::Loss);
+}
+
+#[test]
+fn a_win_with_no_points_scores_one() {
+    let g = game("BasicGame square_size=10\n  SpriteSet\n  TerminationSet\n    Timeout limit=2 win=True\n", "A\n");
+    let states = play(&g, &[], 3, 1);
+    let s = &states[3];
+    assert_eq!((g.outcome(s), g.score(s), g.final_score(s)), (Outcome::Win, 0.0, 1.0));
+}
+
+#[test]
+fn shoot_avatar_fires_only_when_still() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    avatar > ShootAvatar stype=shot\n    shot > Missile\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "A   \n",
+    );
+    assert_eq!(g.legal_actions(g.initial()), [actions::USE, actions::LEFT, actions::RIGHT, actions::DOWN, actions::UP]);
+    let states = play(&g, &[actions::USE], 1, 1);
+    assert_eq!(xs_of(&g, &states[1], "shot"), [(10, 0)]);
+}
+
+#[test]
+fn same_state_action_and_seed_give_the_same_next_state() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    bug > RandomNPC\n    nest > SpawnPoint stype=bug prob=0.3\n  LevelMapping\n    b > bug\n    n > nest\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "b   n\n  A  \nb   b\n",
+    );
+    let a = play(&g, &[], 30, 42);
+    let b = play(&g, &[], 30, 42);
+    let c = play(&g, &[], 30, 43);
+    let pos = |states: &[State]| states.iter().map(|s| g.sprites(s).collect::<Vec<_>>()).collect::<Vec<_>>();
+    assert_eq!(pos(&a), pos(&b));
+    assert_ne!(pos(&a), pos(&c), "a different seed should change the random walk");
+    let mut rng = JavaRandom::new(5);
+    let mut x = a[10].clone();
+    let mut y = a[10].clone();
+    g.advance(&mut x, actions::NIL, &mut rng);
+    let mut rng = JavaRandom::new(5);
+    g.advance(&mut y, actions::NIL, &mut rng);
+    assert_eq!(g.sprites(&x).collect::<Vec<_>>(), g.sprites(&y).collect::<Vec<_>>());
+}
+
+#[test]
+fn broken_games_give_located_errors() {
+    let base = |sprites: &str, inter: &str, term: &str| {
+        format!("BasicGame\n  SpriteSet\n{sprites}  InteractionSet\n{inter}  TerminationSet\n{term}")
+    };
+    let ok_term = "    Timeout limit=10 win=False\n";
+    let e = load_err(&base("    rock > Imovable\n", "", ok_term), "A\n");
+    assert!(e.starts_with("bad.txt:3:") && e.contains("`Imovable`") && e.contains("Immovable"), "{e}");
+    let e = load_err(&base("    rock > Immovable spede=2\n", "", ok_term), "A\n");
+    assert!(e.starts_with("bad.txt:3:") && e.contains("`spede`") && e.contains("speed"), "{e}");
+    let e = load_err(&base("    rock > Immovable\n", "    avatar rock > stepBak\n", ok_term), "A\n");
+    assert!(e.starts_with("bad.txt:5:") && e.contains("`stepBak`") && e.contains("stepBack"), "{e}");
+    let e = load_err(&base("    rock > Immovable\n", "    avatar rok > stepBack\n", ok_term), "A\n");
+    assert!(e.starts_with("bad.txt:5:") && e.contains("`rok`"), "{e}");
+    let e = load_err(&base("    rock > Immovable\n", "", "    SpriteCountr stype=rock\n"), "A\n");
+    assert!(e.starts_with("bad.txt:6:") && e.contains("SpriteCounter"), "{e}");
+    let e = load_err(&base("    rock > Immovable\n", "    avatar rock > killSprite scoreChange=x\n", ok_term), "A\n");
+    assert!(e.starts_with("bad.txt:5:") && e.contains("scoreChange"), "{e}");
+    let e = load_err(&base("    rock > Immovable\n", "", ok_term), "A?\n");
+    assert!(e.starts_with("bad_lvl0.txt:1:2:") && e.contains('?'), "{e}");
+}
+
+#[test]
+fn drawing_only_keys_are_accepted() {
+    game(
+        "BasicGame\n  SpriteSet\n    rock > Immovable img=oryx/wall color=GOLD shrinkfactor=0.5 autotiling=True hidden=True invisible=False\n  TerminationSet\n    Timeout limit=10 win=False\n",
+        "A\n",
+    );
+}
+
+mod simple_state {
+    use rhea_core::{Evaluator, Search};
+    use rhea_vgdl::SimpleState;
+
+    use super::*;
+
+    #[test]
+    fn is_registered() {
+        let d = rhea_core::registry::find(rhea_core::PluginKind::Evaluator, "simple-state");
+        assert!(d.is_some());
+    }
+
+    #[test]
+    fn matches_gvgai_formula() {
+        // One NPC type, no portals: -minDist/100 - npcs*100 + score.
+        let g = game(
+            "BasicGame square_size=10\n  SpriteSet\n    bug > RandomNPC\n  LevelMapping\n    b > bug\n  TerminationSet\n    Timeout limit=100 win=False\n",
+            "A  b\n",
+        );
+        let s = g.initial();
+        assert_eq!(SimpleState::value(&g, s), -(30.0f64 * 30.0) / 100.0 - 100.0);
+        let search = Search::new(&g, s, Box::new(JavaRandom::new(1)));
+        assert_eq!(SimpleState.evaluate(&search), SimpleState::value(&g, s));
+        // A portal: score - 10 * squared distance to the closest portal of the last portal type.
+        let g = game(
+            "BasicGame square_size=10\n  SpriteSet\n    exit > Door\n  LevelMapping\n    e > exit\n  TerminationSet\n    Timeout limit=100 win=False\n",
+            "A e\n",
+        );
+        assert_eq!(SimpleState::value(&g, g.initial()), -(20.0f64 * 20.0) * 10.0);
+    }
+}
