@@ -1,4 +1,4 @@
-//! Scripted plans that win our bundled games, each checked by the game's own terminations.
+//! Scripted plans that win each of our 20 bundled games, each checked by the game's own terminations.
 //!
 //! Each case is a level (one of ours, or a small one written here for the test) and a plan of actions
 //! (`U D L R` moves, `S` use, `.` no-op). Puzzle plans were found by a breadth-first solver over the rules;
@@ -150,4 +150,31 @@ fn waitforbreakfast_eating_at_the_table_wins() {
     // A door must exist (losing it is a loss), so one sits out of reach in the corner.
     let game = bundled_on("waitforbreakfast", "ewwwkw\nwA0t.w\nwwwwww\n");
     assert_plan_wins(&game, &repeat("R", 1400), "waitforbreakfast");
+}
+
+#[test]
+fn chopper_bombing_every_tank_as_it_rolls_out_wins() {
+    // The helicopter hovers over the tank depot, with the airdrop beside it for charges and a stack of
+    // clouds below that soaks up the tanks' flak (bombs fall through clouds). It drops a bomb whenever a tank
+    // or flak is out, so no charge is wasted; the plan reacts to the state, not to a seed's timing.
+    let game = bundled_on("chopper", "rr\nAp\nll\nll\nll\ntg\n");
+    let names = game.type_names();
+    let id = |name: &str| names.iter().position(|n| *n == name).expect("chopper defines the type") as u16;
+    let (tank, flak) = (id("tank"), id("flak"));
+    for seed in 0..3 {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut state = game.initial_state(&mut rng);
+        while !game.is_over(&state) && game.tick(&state) < 2001 {
+            let target = game.sprites(&state).any(|s| s.type_id == tank || s.type_id == flak);
+            let action = if target { rhea_vgdl::actions::USE } else { rhea_vgdl::actions::NIL };
+            game.advance(&mut state, action, &mut rng);
+        }
+        assert_eq!(
+            game.outcome(&state),
+            Outcome::Win,
+            "chopper (seed {seed}): tick {} score {}",
+            game.tick(&state),
+            game.score(&state)
+        );
+    }
 }
