@@ -12,11 +12,19 @@
 //! order its rows were written in.
 #![deny(missing_docs)]
 
+// The lab builds agents from pipeline files, so it links every plugin crate: anything that uses the lab
+// gets their `inventory` registrations too.
+use rhea_operators as _;
+use rhea_ptsp as _;
+use rhea_seeders as _;
+use rhea_vgdl as _;
+
 pub mod animate;
 pub mod domains;
 pub mod experiment;
 pub mod merge;
 pub mod play;
+pub mod replay;
 pub mod report;
 pub mod row;
 pub mod runner;
