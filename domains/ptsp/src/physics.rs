@@ -4,7 +4,8 @@
 //! 1. Before the clock starts, action 0 does nothing; the first other action starts it.
 //! 2. The heading turns by `turn(a) * STEER_STEP` (+ is clockwise on screen, `y` pointing down).
 //! 3. `v' = (v + THRUST * d * thrust(a)) * FRICTION`, then `p' = p + v'`.
-//! 4. `p'` is clamped into the map, one axis only (the framework's `else if` chain).
+//! 4. `p'` is clamped into the map, one axis only (the framework's `else if` chain). A ship moving
+//!    towards the map's edge always has a contact point outside it first, so the clamp hardly shows.
 //! 5. The 16 contact points around the *unclamped* `p'` are tested: a point collides when its rounded
 //!    pixel is an obstacle or outside the map, and it only counts when the direction from the clamped
 //!    `p'` to it is within 60 degrees of `v'` (dot product of the unit vectors `> 0.5`), which lets the
