@@ -7,6 +7,8 @@ use bundled_common::{GAMES, LEVELS, bundled, load_from, random_episode, random_e
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rhea_core::Outcome;
+use rhea_vgdl::{GameAst, Param, SpriteNode, parse_game};
+use std::collections::HashMap;
 use std::path::PathBuf;
 
 /// Every level plays 2000 ticks of random actions (restarting an episode when it ends) without the engine
@@ -62,4 +64,79 @@ fn random_agent_win_rate_is_within_the_band_of_gvgai() {
         }
     }
     assert!(failures.is_empty(), "outside the band of {RANDOM_RATE_BAND}: {failures:?}");
+}
+
+/// Parameters GVGAI uses only to draw sprites; our files leave them out or use their own.
+const COSMETIC: [&str; 7] = ["img", "color", "frameRate", "autotiling", "randomtiling", "shrinkfactor", "frameRates"];
+
+fn parse_file(dir: &std::path::Path, game: &str) -> GameAst {
+    let name = format!("{game}.txt");
+    let text = std::fs::read_to_string(dir.join(&name)).unwrap_or_else(|e| panic!("reading {name}: {e}"));
+    parse_game(&text, &name).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The meaningful parameters of a line, with our sprite names translated to GVGAI's and booleans lower-cased.
+fn meaning(params: &[Param], names: &HashMap<String, String>) -> Vec<(String, String)> {
+    let mut out: Vec<(String, String)> = params
+        .iter()
+        .filter(|p| !COSMETIC.contains(&p.key.as_str()))
+        .map(|p| (p.key.clone(), names.get(&p.value).unwrap_or(&p.value).to_lowercase()))
+        .collect();
+    out.sort();
+    out
+}
+
+fn same_tree(game: &str, ours: &SpriteNode, theirs: &SpriteNode, names: &HashMap<String, String>) {
+    let what = format!("{game}: sprite `{}` (GVGAI `{}`)", ours.name, theirs.name);
+    assert_eq!(ours.class, theirs.class, "{what}: class");
+    let empty = HashMap::new();
+    let theirs_meaning = meaning(&theirs.params, &empty);
+    assert_eq!(meaning(&ours.params, names), theirs_meaning, "{what}: parameters");
+    assert_eq!(ours.children.len(), theirs.children.len(), "{what}: children");
+    for (a, b) in ours.children.iter().zip(&theirs.children) {
+        same_tree(game, a, b, names);
+    }
+}
+
+/// Our games state GVGAI's rules exactly, up to sprite names and drawing-only parameters: the same sprite tree
+/// (order, classes, parameters), the same interaction lines in the same order, the same terminations and the
+/// same root parameters. Skipped with a notice when `RHEA_GVGAI_DIR` is unset.
+#[test]
+fn bundled_rules_match_gvgai_up_to_names() {
+    let Some(dir) = std::env::var_os("RHEA_GVGAI_DIR").map(PathBuf::from) else {
+        eprintln!("notice: RHEA_GVGAI_DIR is unset; skipping the rule comparison with GVGAI's games");
+        return;
+    };
+    for game in GAMES {
+        let ours = parse_file(std::path::Path::new(rhea_vgdl::BUNDLED_GAMES_DIR), game);
+        let theirs = parse_file(&dir, game);
+        let (a, b) = (ours.all_sprites(), theirs.all_sprites());
+        assert_eq!(a.len(), b.len(), "{game}: number of sprite types");
+        let mut names: HashMap<String, String> =
+            a.iter().zip(&b).map(|(x, y)| (x.name.clone(), y.name.clone())).collect();
+        for fixed in ["wall", "avatar", "EOS", "TIME"] {
+            names.entry(fixed.to_string()).or_insert_with(|| fixed.to_string());
+        }
+        let rename = |n: &String| names.get(n).cloned().unwrap_or_else(|| n.clone());
+        let empty = HashMap::new();
+        assert_eq!(meaning(&ours.params, &names), meaning(&theirs.params, &empty), "{game}: root parameters");
+        assert_eq!(ours.sprites.len(), theirs.sprites.len(), "{game}: top-level sprites");
+        for (x, y) in ours.sprites.iter().zip(&theirs.sprites) {
+            same_tree(game, x, y, &names);
+        }
+        assert_eq!(ours.interactions.len(), theirs.interactions.len(), "{game}: interaction lines");
+        for (x, y) in ours.interactions.iter().zip(&theirs.interactions) {
+            let what = format!("{game}: interaction at line {}", x.pos.line);
+            assert_eq!(rename(&x.first), y.first, "{what}: first sprite");
+            assert_eq!(x.seconds.iter().map(rename).collect::<Vec<_>>(), y.seconds, "{what}: other sprites");
+            assert_eq!(x.effect, y.effect, "{what}: effect");
+            assert_eq!(meaning(&x.params, &names), meaning(&y.params, &empty), "{what}: parameters");
+        }
+        assert_eq!(ours.terminations.len(), theirs.terminations.len(), "{game}: terminations");
+        for (x, y) in ours.terminations.iter().zip(&theirs.terminations) {
+            let what = format!("{game}: termination at line {}", x.pos.line);
+            assert_eq!(x.class, y.class, "{what}: class");
+            assert_eq!(meaning(&x.params, &names), meaning(&y.params, &empty), "{what}: parameters");
+        }
+    }
 }
