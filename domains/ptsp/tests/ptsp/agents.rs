@@ -41,3 +41,32 @@ fn rhea_runs_replay_exactly() {
     let b = play("scatter", 60, 5);
     assert_eq!(a, b);
 }
+
+#[test]
+fn the_mcts_pipeline_builds_and_plays_ptsp() {
+    let text = include_str!("../../../../configs/agents/ptsp-mcts.toml");
+    let spec = AgentSpec::parse(text, "ptsp-mcts.toml").unwrap();
+    let mut agent = registry::build_agent(&spec).unwrap();
+    agent.set_budget(40);
+    let game = bundled_game("open@10").unwrap();
+    let mut env = seed::stream(3, seed::ENV_STREAM);
+    let agent_rng = Box::new(seed::stream(3, seed::AGENT_STREAM));
+    let options = EpisodeOptions { max_decisions: 30 };
+    let r = play_episode(&game, &mut *agent, &mut env, agent_rng, options, &mut |_, _| {});
+    assert_eq!(r.decisions, 30);
+    assert!(r.fm_calls <= 40 * 30 && r.fm_calls > 30);
+    assert!(r.ticks > 0, "the ship moved");
+}
+
+#[test]
+fn every_game_of_the_ptsp_experiment_is_a_bundled_game() {
+    let text = include_str!("../../../../configs/experiments/ptsp.toml");
+    let games: Vec<&str> = text.split('"').filter_map(|s| s.strip_prefix("ptsp:")).collect();
+    assert_eq!(games.len(), 40);
+    // Building a game is the slow part and the bundled-maps test builds each map already.
+    for spec in games {
+        let (map, ticks) = rhea_ptsp::parse_game_spec(spec).unwrap();
+        assert!(rhea_ptsp::bundled_map(map).is_some(), "{spec}");
+        assert!([5, 10, 15, 20].contains(&ticks), "{spec}");
+    }
+}
