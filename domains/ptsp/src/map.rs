@@ -78,7 +78,9 @@ impl PtspMap {
                 return Err(PtspError::parse(file, ln, 1, format!("expected {what}")));
             };
             let value = words.next();
-            let value_col = line.find(value.unwrap_or("")).map_or(1, |o| o + 1);
+            // The key is the line's first word, so the value is the first match after it.
+            let key_end = line.find(key).map_or(0, |o| o + key.len());
+            let value_col = value.and_then(|v| line[key_end..].find(v)).map_or(1, |o| key_end + o + 1);
             if let Some(extra) = words.next() {
                 let col = line.rfind(extra).map_or(1, |o| o + 1);
                 return Err(PtspError::parse(file, ln, col, format!("expected the end of the line, found `{extra}`")));

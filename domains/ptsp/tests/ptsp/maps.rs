@@ -43,6 +43,7 @@ fn parse_errors_name_the_line_and_column() {
         (SMALL[..SMALL.len() - 7].to_string(), "bad.map:8:1: expected 4 map rows, found 3"),
         ("type octile\nheight 4\n".to_string(), "bad.map:3:1: expected a `map` line after the header"),
         ("type octile\nheight 4\nwidth 6\nmap x\n".to_string(), "bad.map:4:5: expected nothing after `map`"),
+        ("type octile\nwidth t\n".to_string(), "bad.map:2:7: expected a width between 1 and 4096, found `t`"),
         ("type octile\ntype octile\n".to_string(), "bad.map:2:1: `type` is given twice"),
         ("depth 3\n".to_string(), "bad.map:1:1: expected `type`, `height`, `width` or `map`, found `depth`"),
         (String::new(), "bad.map:1:1: expected a `map` line after the header"),
