@@ -191,3 +191,19 @@ fn unknown_action_codes_act_as_coasting() {
     game.step(&mut b, 99);
     assert_eq!(a, b);
 }
+
+/// A fixed flight through a bundled map, pinned: any change to the physics shows up here.
+#[test]
+fn value_stability_of_a_fixed_flight() {
+    let game = rhea_ptsp::bundled_game("rocks").unwrap();
+    let mut s = game.physics().initial_state();
+    for k in 0..3000u32 {
+        game.step(&mut s, [3, 3, 5, 3, 4, 0, 3, 2][(k / 25 % 8) as usize]);
+    }
+    let got = format!(
+        "pos ({:.9}, {:.9}) vel ({:.9}, {:.9}) collected {:#x} time {} collisions {} steps_left {} over {}",
+        s.pos[0], s.pos[1], s.vel[0], s.vel[1], s.collected, s.time, s.collisions, s.steps_left, s.over
+    );
+    let pinned = "pos (24.327165099, 116.658717198) vel (0.205059888, -0.054172514) collected 0x1e time 2069 collisions 287 steps_left 0 over true";
+    assert_eq!(got, pinned);
+}
