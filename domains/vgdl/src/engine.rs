@@ -703,6 +703,8 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
     let mut first = std::mem::take(&mut st.scratch_a);
     let mut hits = std::mem::take(&mut st.scratch_hits);
     let mut lens = std::mem::take(&mut st.scratch_lens);
+    let mut sweep = std::mem::take(&mut st.scratch_sweep);
+    let mut cand = std::mem::take(&mut st.scratch_cand);
     let bs = def.block_size;
     let (gw, gh) = (def.grid.0 as i32, def.grid.1 as i32);
     for (a, b, efs) in &def.pairs {
@@ -726,6 +728,9 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
             if !any_second {
                 continue;
             }
+            let sweep_rank = lens.iter().position(|&n| n as usize >= SWEEP_MIN).unwrap_or(usize::MAX);
+            let mut dirty = true;
+            let mut max_w = 0;
             for &s1 in &first {
                 hits.clear();
                 let r1 = rect(def, st, s1);
@@ -753,10 +758,41 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
                         }
                     }
                     let n = lens[rank] as usize;
-                    for k in 0..n {
-                        let s2 = st.type_nth(sub, k);
-                        if s1 != s2 && rects_intersect(r1, rect(def, st, s2)) {
-                            hits.push(s2);
+                    if rank == sweep_rank {
+                        // Many moving candidates: search a list sorted by x (rebuilt after any effect ran,
+                        // since effects move sprites), then restore the group order of the hits.
+                        if dirty {
+                            sweep.clear();
+                            max_w = 0;
+                            for k in 0..n {
+                                let (x, _, w, _) = rect(def, st, st.type_nth(sub, k));
+                                max_w = max_w.max(w);
+                                sweep.push((x, k as u32));
+                            }
+                            sweep.sort_unstable();
+                            dirty = false;
+                        }
+                        let lo = sweep.partition_point(|e| e.0 <= r1.0 - max_w);
+                        cand.clear();
+                        for &(x, k) in &sweep[lo..] {
+                            if x >= r1.0 + r1.2 {
+                                break;
+                            }
+                            let s2 = st.type_nth(sub, k as usize);
+                            if s1 != s2 && rects_intersect(r1, rect(def, st, s2)) {
+                                cand.push(k);
+                            }
+                        }
+                        cand.sort_unstable();
+                        for &k in &cand {
+                            hits.push(st.type_nth(sub, k as usize));
+                        }
+                    } else {
+                        for k in 0..n {
+                            let s2 = st.type_nth(sub, k);
+                            if s1 != s2 && rects_intersect(r1, rect(def, st, s2)) {
+                                hits.push(s2);
+                            }
                         }
                     }
                 }
@@ -764,6 +800,7 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
                     if !is_killed(st, s1) && rects_intersect(rect(def, st, s1), rect(def, st, s2)) {
                         let sc = run_effect(def, st, e, s1, s2, rng);
                         st.score += sc;
+                        dirty = true;
                     }
                 }
             }
@@ -772,7 +809,12 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
     st.scratch_a = first;
     st.scratch_hits = hits;
     st.scratch_lens = lens;
+    st.scratch_sweep = sweep;
+    st.scratch_cand = cand;
 }
+
+/// Second lists with at least this many moving sprites of one type are searched through an x-sorted sweep.
+const SWEEP_MIN: usize = 12;
 
 /// Runs one effect on (s1, s2) (`NONE` for EOS/TIME) and returns the score it adds.
 fn run_effect(def: &GameDef, st: &mut State, e: usize, s1: u32, s2: u32, rng: &mut dyn RngCore) -> f64 {

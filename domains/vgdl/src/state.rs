@@ -167,6 +167,8 @@ pub struct State {
     pub(crate) dummy: Sprite,
     pub(crate) scratch_group: Vec<u32>,
     pub(crate) scratch_lens: Vec<u32>,
+    pub(crate) scratch_sweep: Vec<(i32, u32)>,
+    pub(crate) scratch_cand: Vec<u32>,
     /// Scratch buffers for one tick (not part of the logical state).
     pub(crate) scratch_a: Vec<u32>,
     pub(crate) scratch_hits: Vec<u32>,
