@@ -6,7 +6,7 @@
 //! * [`PtspMap`]: the movingai-style text format, parsed from a string ([`PtspMap::parse`]), with errors
 //!   that name the file, line and column. [`bundled_map`] holds our own maps (the text of the files in
 //!   [`BUNDLED_MAPS_DIR`]).
-//! * [`physics`]: the competition's ship physics, tick by tick, bit for bit where Java and Rust agree.
+//! * [`physics`]: the competition's ship physics, tick by tick, bit for bit the same as its Java code.
 //! * [`PtspGame`]: the [`rhea_core::Game`], whose actions are macro-actions (one action repeated
 //!   `macro_length` ticks, one forward-model call). It shares its definition (map, collision grid,
 //!   distance fields, route) behind an `Arc`; its state, [`PtspState`], is a small `Copy` value.

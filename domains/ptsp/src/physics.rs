@@ -17,7 +17,8 @@
 //!    step counter; then the counters tick and the game ends when every waypoint is collected (won) or
 //!    the counter reaches 0 (lost).
 //!
-//! Rounding is Java's `Math.round`, `floor(x + 0.5)`. The contact points keep the orientation they were
+//! On our maps this reproduces the framework's Java code bit for bit, tick by tick (see the crate's
+//! README for how that was checked). Rounding is Java's `Math.round`, `floor(x + 0.5)`. The contact points keep the orientation they were
 //! created with (the first straight up, then every 22.5 degrees clockwise), as the real game's ship does:
 //! they do not turn with the heading.
 

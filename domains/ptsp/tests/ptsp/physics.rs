@@ -192,7 +192,8 @@ fn unknown_action_codes_act_as_coasting() {
     assert_eq!(a, b);
 }
 
-/// A fixed flight through a bundled map, pinned: any change to the physics shows up here.
+/// A fixed flight through a bundled map, pinned to what the competition's Java framework computes for
+/// the same map and actions (2069 ticks, 287 of them colliding, 4 waypoints, then out of steps).
 #[test]
 fn value_stability_of_a_fixed_flight() {
     let game = rhea_ptsp::bundled_game("rocks").unwrap();
