@@ -5,7 +5,7 @@
 
 use rhea_core::{EpisodeOptions, Game, play_episode, registry, seed};
 use rhea_operators as _;
-use rhea_ptsp::{bundled_game, render_svg, status_line};
+use rhea_ptsp::{bundled_game, render_svg, replay_ticks, status_line};
 use rhea_seeders as _;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -27,17 +27,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let result = play_episode(&game, &mut *agent, &mut env, agent_rng, EpisodeOptions::default(), &mut |_, _| {});
     let secs = t0.elapsed().as_secs_f64();
     // Replay tick by tick for a smooth line.
-    let mut state = game.initial_state(&mut env);
-    let mut states = vec![state];
-    for &a in &result.actions {
-        for _ in 0..game.macro_length() {
-            if state.over {
-                break;
-            }
-            game.step(&mut state, a);
-            states.push(state);
-        }
-    }
+    let states = replay_ticks(&game, &game.initial_state(&mut env), &result.actions);
+    let state = *states.last().ok_or("no state")?;
     std::fs::write(&out, render_svg(&game, &states))?;
     // The positions as `x y` lines, for plotting tools.
     let xy: String = states.iter().map(|s| format!("{} {}\n", s.pos[0], s.pos[1])).collect();

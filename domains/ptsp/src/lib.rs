@@ -43,7 +43,7 @@ pub use game::{DEFAULT_MACRO_LENGTH, PtspGame, parse_game_spec};
 pub use generator::{GeneratorConfig, generate, unreachable_waypoints};
 pub use map::PtspMap;
 pub use physics::{ACTION_NAMES, PtspState};
-pub use view::{render_svg, status_line};
+pub use view::{render_svg, replay_ticks, status_line};
 
 /// The folder holding the bundled maps as text files (`<name>.map`), for tools that list or read them.
 pub const BUNDLED_MAPS_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/maps");

@@ -1,9 +1,9 @@
 //! Seeing a game: an SVG picture of a map and a flight, and a one-line status.
 //!
 //! Both are pure functions returning strings; the caller writes them where it likes. To draw an
-//! episode, keep every state the episode passes through (an episode observer receives them; with
-//! macro-actions, replay the actions with [`PtspGame::step`] for a tick-by-tick line) and call
-//! [`render_svg`]:
+//! episode, keep every state the episode passes through (an episode observer receives one per
+//! macro-action; [`replay_ticks`] turns the episode's actions into one state per tick for a smooth
+//! line) and call [`render_svg`]:
 //!
 //! ```
 //! use rhea_ptsp::{PtspGame, render_svg, status_line};
@@ -30,6 +30,24 @@ use std::fmt::Write;
 
 use crate::game::PtspGame;
 use crate::physics::{PtspState, TERMINAL_SPEED};
+
+/// The states a game passes through, tick by tick, when `actions` (macro-actions, as an episode
+/// records them) are played from `start`: `start` first, then one state per physics tick.
+pub fn replay_ticks(game: &PtspGame, start: &PtspState, actions: &[rhea_core::Action]) -> Vec<PtspState> {
+    let mut s = *start;
+    let mut out = Vec::with_capacity(actions.len() * game.macro_length() as usize + 1);
+    out.push(s);
+    for &a in actions {
+        for _ in 0..game.macro_length() {
+            if s.over {
+                return out;
+            }
+            game.step(&mut s, a);
+            out.push(s);
+        }
+    }
+    out
+}
 
 /// One line on how a game stands: waypoints collected, time, steps left, collisions and outcome.
 pub fn status_line(game: &PtspGame, state: &PtspState) -> String {

@@ -139,6 +139,13 @@ fn the_svg_shows_the_map_the_route_and_the_flight() {
     }
     assert!(svg.matches("<polyline").count() >= 2, "several speed colours");
     let line = status_line(&game, &s);
+    let ticks = rhea_ptsp::replay_ticks(&game, &states[0], &[3, 3, 5]);
+    assert_eq!(ticks.len(), 1 + 3 * 15);
+    let mut by_macro = states[0];
+    for a in [3, 3, 5] {
+        game.advance(&mut by_macro, a, &mut rng());
+    }
+    assert_eq!(ticks.last(), Some(&by_macro));
     assert!(line.starts_with("ptsp:open: "), "{line}");
     assert!(line.contains("/10 waypoints, 300 ticks"), "{line}");
 }
