@@ -706,6 +706,7 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
     let mut sweep = std::mem::take(&mut st.scratch_sweep);
     let mut cand = std::mem::take(&mut st.scratch_cand);
     let bs = def.block_size;
+    let div_m = (1u64 << 40) / bs as u64 + 1;
     let (gw, gh) = (def.grid.0 as i32, def.grid.1 as i32);
     for (a, b, efs) in &def.pairs {
         let subs_b = &def.types[*b as usize].subtypes;
@@ -734,12 +735,18 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
             for &s1 in &first {
                 hits.clear();
                 let r1 = rect(def, st, s1);
+                let mut cells = (i32::MIN, 0, 0, 0);
                 for (rank, &sub) in subs_b.iter().enumerate() {
                     if any_static && st.static_live[sub as usize] > 0 && r1.2 > 0 && r1.3 > 0 {
-                        let cx0 = r1.0.div_euclid(bs).max(0);
-                        let cx1 = (r1.0 + r1.2 - 1).div_euclid(bs).min(gw - 1);
-                        let cy0 = r1.1.div_euclid(bs).max(0);
-                        let cy1 = (r1.1 + r1.3 - 1).div_euclid(bs).min(gh - 1);
+                        if cells.0 == i32::MIN {
+                            cells = (
+                                cell_of(r1.0, bs, div_m).max(0),
+                                cell_of(r1.0 + r1.2 - 1, bs, div_m).min(gw - 1),
+                                cell_of(r1.1, bs, div_m).max(0),
+                                cell_of(r1.1 + r1.3 - 1, bs, div_m).min(gh - 1),
+                            );
+                        }
+                        let (cx0, cx1, cy0, cy1) = cells;
                         for cy in cy0..=cy1 {
                             for cx in cx0..=cx1 {
                                 let c = (cy * gw + cx) as usize;
@@ -811,6 +818,19 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
     st.scratch_lens = lens;
     st.scratch_sweep = sweep;
     st.scratch_cand = cand;
+}
+
+/// `floor(v / bs)` for the cell grid without a division in the common case (`m = 2^40 / bs + 1`); any
+/// negative `v` gives -1, which the callers' clamping treats like every other cell left of or above the grid.
+#[inline]
+fn cell_of(v: i32, bs: i32, m: u64) -> i32 {
+    if v < 0 {
+        -1
+    } else if v < (1 << 20) {
+        ((v as u64 * m) >> 40) as i32
+    } else {
+        v / bs
+    }
 }
 
 /// Second lists with at least this many moving sprites of one type are searched through an x-sorted sweep.
@@ -1231,6 +1251,22 @@ fn termination_handling(def: &GameDef, st: &mut State) {
             if st.avatar != NONE {
                 st.winner = if term.win { Winner::Wins } else { Winner::Loses };
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::cell_of;
+
+    #[test]
+    fn cell_of_is_floor_division() {
+        for bs in [2, 3, 7, 10, 25, 28, 33, 50, 61, 72, 400, 800] {
+            let m = (1u64 << 40) / bs as u64 + 1;
+            for v in (0..200_000).step_by(7).chain([(1 << 20) - 1, 1 << 20, 5_000_000]) {
+                assert_eq!(cell_of(v, bs, m), v / bs, "v={v} bs={bs}");
+            }
+            assert_eq!(cell_of(-1, bs, m), -1);
         }
     }
 }
