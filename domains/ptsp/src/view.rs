@@ -83,17 +83,33 @@ pub fn render_svg(game: &PtspGame, trajectory: &[PtspState]) -> String {
     );
     let _ = writeln!(out, "<rect width=\"{w}\" height=\"{h}\" fill=\"#f8f8f4\"/>");
     out.push_str("<g fill=\"#3a3a3a\">\n");
-    for y in 0..h {
+    // Runs of obstacle pixels per row; a run repeated on the next rows grows into one taller rectangle.
+    let mut open: Vec<(usize, usize, usize)> = Vec::new(); // (x0, x1, first row)
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    for y in 0..=h {
+        runs.clear();
         let mut x = 0;
-        while x < w {
+        while y < h && x < w {
             if map.is_obstacle(x as i64, y as i64) {
                 let x0 = x;
                 while x < w && map.is_obstacle(x as i64, y as i64) {
                     x += 1;
                 }
-                let _ = writeln!(out, "<rect x=\"{x0}\" y=\"{y}\" width=\"{}\" height=\"1\"/>", x - x0);
+                runs.push((x0, x));
             } else {
                 x += 1;
+            }
+        }
+        open.retain(|&(x0, x1, y0)| {
+            let continues = runs.contains(&(x0, x1));
+            if !continues {
+                let _ = writeln!(out, "<rect x=\"{x0}\" y=\"{y0}\" width=\"{}\" height=\"{}\"/>", x1 - x0, y - y0);
+            }
+            continues
+        });
+        for &(x0, x1) in &runs {
+            if !open.iter().any(|&(a, b, _)| (a, b) == (x0, x1)) {
+                open.push((x0, x1, y));
             }
         }
     }
