@@ -208,3 +208,36 @@ fn value_stability_of_a_fixed_flight() {
     let pinned = "pos (24.327165099, 116.658717198) vel (0.205059888, -0.054172514) collected 0x1e time 2069 collisions 287 steps_left 0 over true";
     assert_eq!(got, pinned);
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 40, ..Default::default() })]
+
+    /// Any flight on any generated map keeps the state sane: a unit heading, a speed under the
+    /// terminal speed, a position on the map, counters in range.
+    #[test]
+    fn random_flights_keep_the_state_sane(
+        seed in 0u64..1000,
+        density in 0.0f64..0.35,
+        actions in proptest::collection::vec(0u32..6, 50),
+    ) {
+        use rand::SeedableRng;
+        let config = rhea_ptsp::GeneratorConfig::new(72, 56, density, 5);
+        let map = rhea_ptsp::generate(&config, &mut rand_chacha::ChaCha8Rng::seed_from_u64(seed)).unwrap();
+        let (w, h) = (map.width() as f64, map.height() as f64);
+        let game = rhea_ptsp::PtspGame::new(map, "prop").unwrap();
+        let mut s = game.physics().initial_state();
+        for (k, &a) in actions.iter().enumerate() {
+            for _ in 0..(5 + k % 11) {
+                let before = s.time;
+                game.step(&mut s, a);
+                let norm = (s.dir[0] * s.dir[0] + s.dir[1] * s.dir[1]).sqrt();
+                proptest::prop_assert!((norm - 1.0).abs() < 1e-9, "heading {:?}", s.dir);
+                proptest::prop_assert!(s.speed() <= TERMINAL_SPEED * (1.0 + 1e-12));
+                proptest::prop_assert!(s.pos[0] >= 0.0 && s.pos[0] <= w - 1.0 && s.pos[1] >= 0.0 && s.pos[1] <= h - 1.0, "{:?}", s.pos);
+                proptest::prop_assert!(s.steps_left >= 0 && s.steps_left <= 1000);
+                proptest::prop_assert!(s.time == before || s.time == before + 1);
+                proptest::prop_assert!(s.collected.count_ones() <= 5);
+            }
+        }
+    }
+}
