@@ -41,6 +41,12 @@ pub enum SpriteClass {
     ShootAvatar,
     /// A left/right avatar that spawns `stype` on its own cell on USE.
     FlakAvatar,
+    /// A Flicker that, at age 2, spawns copies (or `stype`) on its four neighbours with `spreadprob`.
+    Spreader,
+    /// A Missile that picks a random direction on its first update.
+    RandomMissile,
+    /// An avatar that flies along its orientation whatever the action.
+    MissileAvatar,
 }
 
 /// Parameters every sprite accepts. Drawing-only keys are accepted and ignored by the engine.
@@ -98,6 +104,9 @@ impl SpriteClass {
         ("HorizontalAvatar", SpriteClass::HorizontalAvatar),
         ("ShootAvatar", SpriteClass::ShootAvatar),
         ("FlakAvatar", SpriteClass::FlakAvatar),
+        ("Spreader", SpriteClass::Spreader),
+        ("RandomMissile", SpriteClass::RandomMissile),
+        ("MissileAvatar", SpriteClass::MissileAvatar),
     ];
 
     /// The class called `name` in VGDL.
@@ -114,7 +123,9 @@ impl SpriteClass {
     pub fn own_params(self) -> &'static [&'static str] {
         use SpriteClass::*;
         match self {
-            Immovable | Passive | Door | Missile | MovingAvatar | OrientedAvatar | HorizontalAvatar => &[],
+            Immovable | Passive | Door | Missile | RandomMissile | MovingAvatar | OrientedAvatar | HorizontalAvatar
+            | MissileAvatar => &[],
+            Spreader => &["limit", "spreadprob", "stype"],
             Resource => &["value", "limit"],
             Flicker | OrientedFlicker => &["limit"],
             RandomNPC => &["cons"],
@@ -129,7 +140,7 @@ impl SpriteClass {
     /// Whether the class is an avatar (a GVGAI `MovingAvatar` subclass).
     pub fn is_avatar(self) -> bool {
         use SpriteClass::*;
-        matches!(self, MovingAvatar | OrientedAvatar | HorizontalAvatar | ShootAvatar | FlakAvatar)
+        matches!(self, MovingAvatar | OrientedAvatar | HorizontalAvatar | ShootAvatar | FlakAvatar | MissileAvatar)
     }
 
     /// The default colour GVGAI's `loadDefaults` gives the class (`None`: a random colour).
@@ -137,14 +148,14 @@ impl SpriteClass {
         use SpriteClass::*;
         match self {
             Immovable | Door => Some([90, 90, 90]),
-            Passive | Flicker | OrientedFlicker => Some([200, 0, 0]),
+            Passive | Flicker | OrientedFlicker | Spreader => Some([200, 0, 0]),
             Resource => Some([255, 255, 0]),
             SpawnPoint => Some([0, 0, 0]),
             Bomber | RandomBomber => Some([250, 160, 0]),
             Portal => Some([0, 0, 200]),
-            MovingAvatar | OrientedAvatar | HorizontalAvatar | ShootAvatar => Some([250, 250, 250]),
+            MovingAvatar | OrientedAvatar | HorizontalAvatar | ShootAvatar | MissileAvatar => Some([250, 250, 250]),
             FlakAvatar => Some([0, 200, 0]),
-            Missile | RandomNPC | Chaser | Fleeing => None,
+            Missile | RandomMissile | RandomNPC | Chaser | Fleeing => None,
         }
     }
 

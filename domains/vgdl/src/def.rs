@@ -131,6 +131,11 @@ pub enum TermKind {
         /// The counted type.
         itype: u16,
     },
+    /// Fires when the live count of a type (and subtypes) is `>= limit`.
+    SpriteCounterMore {
+        /// The counted type.
+        itype: u16,
+    },
     /// Fires when the summed live counts equal `limit` (or exceed it with `min`).
     MultiSpriteCounter {
         /// Up to three counted types.
@@ -742,9 +747,13 @@ fn build_type(
     let mut hp = 0;
     let mut max_hp = 0;
     let mut orientation = match class {
-        SpriteClass::OrientedAvatar | SpriteClass::ShootAvatar | SpriteClass::Bomber | SpriteClass::RandomBomber => {
-            Dir::RIGHT
-        }
+        SpriteClass::OrientedAvatar
+        | SpriteClass::ShootAvatar
+        | SpriteClass::MissileAvatar
+        | SpriteClass::Bomber
+        | SpriteClass::RandomBomber => Dir::RIGHT,
+        // GVGAI's DNIL: "no direction chosen yet".
+        SpriteClass::RandomMissile => Dir { x: -1.0, y: -1.0 },
         _ => Dir::NONE,
     };
     let mut stype: Option<&Param> = None;
@@ -794,7 +803,7 @@ fn build_type(
             }
             "stype" => stype = Some(p),
             "ammo" => ammo = Some(p),
-            "prob" => props.prob = vr.real(p)?,
+            "prob" | "spreadprob" => props.prob = vr.real(p)?,
             "total" => props.total = vr.int(p)?,
             "spawnorientation" => props.spawn_orientation = vr.dir(p)?,
             "cons" => props.cons = vr.int(p)?,
@@ -848,7 +857,7 @@ fn build_type(
             };
             props.itype = Some(lookup(&p.value).ok_or_else(|| unknown(p, &p.value))?);
         }
-        SpriteClass::SpawnPoint | SpriteClass::Bomber | SpriteClass::RandomBomber => {
+        SpriteClass::SpawnPoint | SpriteClass::Bomber | SpriteClass::RandomBomber | SpriteClass::Spreader => {
             if let Some(p) = stype {
                 props.itype = Some(lookup(&p.value).ok_or_else(|| unknown(p, &p.value))?);
             }
@@ -957,7 +966,11 @@ fn default_props(class: SpriteClass) -> Props {
             p.value = 1;
             p.is_resource = true;
         }
-        Flicker => p.limit = 1,
+        Flicker | Spreader => p.limit = 1,
+        RandomMissile => {
+            p.speed = 1.0;
+            p.is_oriented = true;
+        }
         OrientedFlicker => {
             p.limit = 1;
             p.is_oriented = true;
@@ -999,7 +1012,7 @@ fn default_props(class: SpriteClass) -> Props {
             p.portal = true;
         }
         MovingAvatar | HorizontalAvatar | FlakAvatar => p.speed = 1.0,
-        OrientedAvatar | ShootAvatar => {
+        OrientedAvatar | ShootAvatar | MissileAvatar => {
             p.speed = 1.0;
             p.is_oriented = true;
             p.rotate_in_place = true;
@@ -1014,7 +1027,7 @@ fn compile_termination(
     lookup: &dyn Fn(&str) -> Option<u16>,
 ) -> Result<TermDef, VgdlError> {
     let allowed: &[&str] = match t.class.as_str() {
-        "SpriteCounter" => &["stype", "limit", "win", "count_score"],
+        "SpriteCounter" | "SpriteCounterMore" => &["stype", "limit", "win", "count_score"],
         "MultiSpriteCounter" => &["stype1", "stype2", "stype3", "limit", "win", "min", "count_score"],
         "Timeout" => &["limit", "win", "count_score"],
         other => {
@@ -1059,10 +1072,15 @@ fn compile_termination(
             Some(itype) => TermKind::SpriteCounter { itype },
             None => return Err(located(vr.file, t.pos, "SpriteCounter needs stype")),
         },
+        "SpriteCounterMore" => match stypes[0] {
+            Some(itype) => TermKind::SpriteCounterMore { itype },
+            None => return Err(located(vr.file, t.pos, "SpriteCounterMore needs stype")),
+        },
         "MultiSpriteCounter" => {
             TermKind::MultiSpriteCounter { itypes: stypes[1..].iter().flatten().copied().collect(), min }
         }
-        _ => TermKind::Timeout,
+        "Timeout" => TermKind::Timeout,
+        other => return Err(located(vr.file, t.pos, format!("termination `{other}` is not supported"))),
     };
     Ok(TermDef { kind, limit, win })
 }

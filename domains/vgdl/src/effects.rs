@@ -109,6 +109,20 @@ pub enum EffectKind {
         /// Amount taken when spawning.
         spend: i32,
     },
+    /// Spawns `itype` on the first sprite if it holds at most `limit` of `resource`.
+    SpawnIfHasLess {
+        /// The resource type.
+        resource: u16,
+        /// The threshold.
+        limit: i32,
+        /// The spawned type.
+        itype: u16,
+    },
+    /// With probability `prob`, the first sprite takes the second's orientation (both must be oriented).
+    AttractGaze {
+        /// Also line up with the second sprite across the new heading.
+        align: bool,
+    },
     /// Adds hit points while they stay below the limit.
     AddHealthPoints {
         /// Points added.
@@ -180,6 +194,8 @@ pub const EFFECTS: &[(&str, &[&str])] = &[
     ("killIfHasMore", &["resource", "limit"]),
     ("killIfHasLess", &["resource", "limit"]),
     ("spawnIfHasMore", &["resource", "limit", "stype", "spend"]),
+    ("spawnIfHasLess", &["resource", "limit", "stype"]),
+    ("attractGaze", &["align"]),
     ("addHealthPoints", &["value", "killSecond"]),
     ("addHealthPointsToMax", &["value", "killSecond"]),
     ("subtractHealthPoints", &["value", "stype", "limit", "scoreChangeIfKilled"]),
@@ -204,6 +220,7 @@ impl EffectKind {
                 | BounceForward
                 | ChangeResource { .. }
                 | SpawnIfHasMore { .. }
+                | AttractGaze { .. }
                 | AddHealthPoints { .. }
                 | AddHealthPointsToMax { .. }
                 | SubtractHealthPoints { .. }
@@ -220,7 +237,7 @@ impl EffectKind {
     pub fn created_types(&self) -> Vec<u16> {
         match self {
             EffectKind::TransformTo { itype, .. } | EffectKind::Spawn { itype } => vec![*itype],
-            EffectKind::SpawnIfHasMore { itype, .. } => vec![*itype],
+            EffectKind::SpawnIfHasMore { itype, .. } | EffectKind::SpawnIfHasLess { itype, .. } => vec![*itype],
             EffectKind::TransformToAll { itype_to, .. } => vec![*itype_to],
             _ => Vec::new(),
         }
@@ -333,6 +350,12 @@ pub(crate) fn compile_effect(
             itype: need_type("stype")?,
             spend: int_or("spend", 0)?,
         },
+        "spawnIfHasLess" => EffectKind::SpawnIfHasLess {
+            resource: res("resource")?,
+            limit: int_or("limit", 0)?,
+            itype: need_type("stype")?,
+        },
+        "attractGaze" => EffectKind::AttractGaze { align: bool_or("align", false)? },
         "addHealthPoints" => {
             EffectKind::AddHealthPoints { value: int_or("value", 1)?, kill_second: bool_or("killSecond", false)? }
         }

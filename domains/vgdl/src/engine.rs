@@ -480,6 +480,33 @@ fn update_sprite(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore) {
             active_movement(def, s, d, speed);
         }
         Chaser | Fleeing => chaser_update(def, st, i, rng),
+        Spreader => {
+            base_update(def, st, i);
+            let limit = props(def, &st.sprites[i as usize]).limit;
+            if st.sprites[i as usize].age > limit {
+                kill(def, st, i, false);
+            }
+            st.sprites[i as usize].age += 1;
+            let me = st.sprites[i as usize];
+            if me.age == 2 {
+                let p = props(def, &me);
+                for u in Dir::BASE {
+                    if rng.java_next_double() < p.prob {
+                        let t = p.itype.unwrap_or(me.ty);
+                        let x = me.lx as f64 + u.x * me.lw as f64;
+                        let y = me.ly as f64 + u.y * me.lh as f64;
+                        add_sprite(def, st, t, x, y, false);
+                    }
+                }
+            }
+        }
+        RandomMissile => {
+            let s = &mut st.sprites[i as usize];
+            if s.ori == (Dir { x: -1.0, y: -1.0 }) {
+                s.ori = Dir::BASE[rng.java_next_int(4) as usize];
+            }
+            update_passive(def, s);
+        }
         SpawnPoint | Bomber => spawn_point_update(def, st, i, rng),
         RandomBomber => {
             let d = Dir::BASE[rng.java_next_int(4) as usize];
@@ -488,7 +515,7 @@ fn update_sprite(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore) {
             active_movement(def, s, d, speed);
             spawn_point_update(def, st, i, rng);
         }
-        MovingAvatar | OrientedAvatar | HorizontalAvatar | ShootAvatar | FlakAvatar => {}
+        MovingAvatar | OrientedAvatar | HorizontalAvatar | ShootAvatar | FlakAvatar | MissileAvatar => {}
     }
 }
 
@@ -523,6 +550,11 @@ fn update_avatar(def: &GameDef, st: &mut State, i: u32, action: u32) {
     let Some(class) = class_of(def, &st.sprites[i as usize]) else { return };
     let dir = action_dir(action);
     let s = &mut st.sprites[i as usize];
+    if class == SpriteClass::MissileAvatar {
+        // It asks for an action (logged) but only flies on.
+        update_passive(def, s);
+        return;
+    }
     let speed = props(def, s).speed;
     let mv = active_movement(def, s, dir, speed);
     use SpriteClass::*;
@@ -1086,6 +1118,31 @@ fn execute(
             add_sprite(def, st, *itype, a.x as f64, a.y as f64, false);
             modify_resource(def, sprite_mut(st, s1), *resource, -*spend);
         }
+        SpawnIfHasLess { resource, limit, itype } => {
+            if rng.java_next_double() >= prob {
+                return false;
+            }
+            let slot = def.resource_slot_of[*resource as usize];
+            let a = sprite(def, st, s1);
+            if a.amount(slot) > *limit {
+                return false;
+            }
+            add_sprite(def, st, *itype, a.x as f64, a.y as f64, false);
+        }
+        AttractGaze { align } => {
+            let (a, b) = (sprite(def, st, s1), sprite(def, st, s2));
+            if props(def, &a).is_oriented && props(def, &b).is_oriented && rng.java_next_double() < prob {
+                let s = sprite_mut(st, s1);
+                s.ori = b.ori;
+                if *align {
+                    if s.ori == Dir::LEFT || s.ori == Dir::RIGHT {
+                        s.y = b.y;
+                    } else {
+                        s.x = b.x;
+                    }
+                }
+            }
+        }
         AddHealthPoints { value, kill_second } => {
             let s = sprite_mut(st, s1);
             let lim = def.types[s.ty as usize].props.limit_hp;
@@ -1240,6 +1297,7 @@ fn termination_handling(def: &GameDef, st: &mut State) {
         }
         let done = match &term.kind {
             TermKind::SpriteCounter { itype } => live_count(def, st, *itype) <= term.limit,
+            TermKind::SpriteCounterMore { itype } => live_count(def, st, *itype) >= term.limit,
             TermKind::MultiSpriteCounter { itypes, min } => {
                 let n: i32 = itypes.iter().map(|&t| live_count(def, st, t)).sum();
                 n == term.limit || (*min && n > term.limit)

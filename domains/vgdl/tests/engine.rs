@@ -243,6 +243,46 @@ fn drawing_only_keys_are_accepted() {
     );
 }
 
+#[test]
+fn spreader_spreads_to_its_neighbours_at_age_two() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    fire > Spreader limit=5 stype=ash\n    ash > Immovable\n  LevelMapping\n    f > fire\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "     \n  f  \n     \nA    \n",
+    );
+    let states = play(&g, &[], 3, 1);
+    let counts: Vec<_> = states.iter().map(|s| count(&g, s, "ash")).collect();
+    // Ages 0 and 1 pass quietly; after the update that makes it 2 it spreads up, left, down and right.
+    assert_eq!(counts, [0, 0, 4, 4]);
+    assert_eq!(xs_of(&g, &states[2], "ash"), [(20, 0), (10, 10), (20, 20), (30, 10)]);
+}
+
+#[test]
+fn sprite_counter_more_fires_at_the_limit() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    egg > SpawnPoint stype=chick\n    chick > Immovable\n  LevelMapping\n    e > egg\n  TerminationSet\n    SpriteCounterMore stype=chick limit=3 win=True\n",
+        "e  A\n",
+    );
+    let states = play(&g, &[], 5, 1);
+    let over: Vec<_> = states.iter().map(|s| g.is_over(s)).collect();
+    assert_eq!(over, [false, false, false, true, true, true]);
+    assert_eq!(g.outcome(&states[3]), Outcome::Win);
+}
+
+#[test]
+fn random_missile_and_missile_avatar_move_on_their_own() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    avatar > MissileAvatar orientation=DOWN\n    bolt > RandomMissile\n  LevelMapping\n    b > bolt\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "A    \n     \n  b  \n     \n     \n",
+    );
+    let states = play(&g, &[actions::RIGHT, actions::RIGHT, actions::RIGHT], 3, 1);
+    let avatar: Vec<_> = states.iter().map(|s| g.avatar_position(s).unwrap()).collect();
+    // The first passive update is skipped, then it flies down whatever the action.
+    assert_eq!(avatar, [(0, 0), (0, 0), (0, 10), (0, 20)]);
+    let bolt = xs_of(&g, &states[3], "bolt")[0];
+    let moved = (bolt.0 - 20).abs() + (bolt.1 - 20).abs();
+    assert_eq!(moved, 20, "two moves of one cell in a random base direction, got {bolt:?}");
+}
+
 mod simple_state {
     use rhea_core::{Evaluator, Search};
     use rhea_vgdl::SimpleState;
