@@ -143,6 +143,14 @@ pub fn open_append(path: &Path, header: &Header, resume: bool) -> Result<(Append
                 header.seed
             );
         }
+        if results.header.experiment != header.experiment {
+            bail!(
+                "{} holds runs of experiment `{}`, not `{}`; choose another output file",
+                path.display(),
+                results.header.experiment,
+                header.experiment
+            );
+        }
         if !resume {
             bail!(
                 "{} already holds {} runs; pass --resume to continue it, or choose another output file",
@@ -314,6 +322,9 @@ mod tests {
         // Without --resume an existing file is an error; a different seed always is.
         assert!(open_append(&path, &h, false).err().unwrap().to_string().contains("--resume"));
         assert!(open_append(&path, &Header::new("e", 8), true).err().unwrap().to_string().contains("seed"));
+        assert!(
+            open_append(&path, &Header::new("other", 7), true).err().unwrap().to_string().contains("experiment `e`")
+        );
         // Simulate a crash mid-line.
         let mut f = OpenOptions::new().append(true).open(&path).unwrap();
         f.write_all(b"{\"key\":\"k3\",\"age").unwrap();
