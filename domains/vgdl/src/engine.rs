@@ -737,19 +737,14 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
     let mut lens = std::mem::take(&mut st.scratch_lens);
     let mut sweep = std::mem::take(&mut st.scratch_sweep);
     let mut cand = std::mem::take(&mut st.scratch_cand);
+    let mut near = std::mem::take(&mut st.scratch_near);
     let bs = def.block_size;
     let div_m = (1u64 << 40) / bs as u64 + 1;
     let (gw, gh) = (def.grid.0 as i32, def.grid.1 as i32);
     for (a, b, efs) in &def.pairs {
         let subs_b = &def.types[*b as usize].subtypes;
+        let subs_a = &def.types[*a as usize].subtypes;
         for &e in efs {
-            first.clear();
-            for &sub in &def.types[*a as usize].subtypes {
-                group_into(def, st, sub, &mut first);
-            }
-            if first.is_empty() {
-                continue;
-            }
             lens.clear();
             let mut any_second = false;
             let mut any_static = false;
@@ -759,6 +754,50 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
                 any_static |= st.static_live[sub as usize] > 0;
             }
             if !any_second {
+                continue;
+            }
+            first.clear();
+            let first_static_only = subs_a.iter().all(|&t| st.type_len(t) == 0);
+            if first_static_only && !any_static && !matches!(def.effects[e].kind, EffectKind::UndoAll { .. }) {
+                // Static first sprites against moving second ones: only statics that some second sprite
+                // overlaps now can collide, because nothing this effect does moves a second sprite or a
+                // static one. Find them through the grid, then visit them in group order as GVGAI does.
+                near.clear();
+                for (rank, &sub) in subs_b.iter().enumerate() {
+                    for kk in 0..lens[rank] as usize {
+                        let r2 = rect(def, st, st.type_nth(sub, kk));
+                        if r2.2 <= 0 || r2.3 <= 0 {
+                            continue;
+                        }
+                        let cx0 = cell_of(r2.0, bs, div_m).max(0);
+                        let cx1 = cell_of(r2.0 + r2.2 - 1, bs, div_m).min(gw - 1);
+                        let cy0 = cell_of(r2.1, bs, div_m).max(0);
+                        let cy1 = cell_of(r2.1 + r2.3 - 1, bs, div_m).min(gh - 1);
+                        for cy in cy0..=cy1 {
+                            for cx in cx0..=cx1 {
+                                let c = (cy * gw + cx) as usize;
+                                for &k in &def.static_cells[def.cell_off[c] as usize..def.cell_off[c + 1] as usize] {
+                                    let ss = &def.statics[k as usize];
+                                    if let Some(ra) = subs_a.iter().position(|&t| t == ss.ty)
+                                        && st.static_is_alive(k as usize)
+                                        && rects_intersect(r2, (ss.x, ss.y, bs, bs))
+                                    {
+                                        near.push((ra as u32, k));
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+                near.sort_unstable();
+                near.dedup();
+                first.extend(near.iter().map(|&(_, k)| STATIC | k));
+            } else {
+                for &sub in subs_a {
+                    group_into(def, st, sub, &mut first);
+                }
+            }
+            if first.is_empty() {
                 continue;
             }
             let sweep_rank = lens.iter().position(|&n| n as usize >= SWEEP_MIN).unwrap_or(usize::MAX);
@@ -850,6 +889,7 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
     st.scratch_lens = lens;
     st.scratch_sweep = sweep;
     st.scratch_cand = cand;
+    st.scratch_near = near;
 }
 
 /// `floor(v / bs)` for the cell grid without a division in the common case (`m = 2^40 / bs + 1`); any

@@ -169,6 +169,7 @@ pub struct State {
     pub(crate) scratch_lens: Vec<u32>,
     pub(crate) scratch_sweep: Vec<(i32, u32)>,
     pub(crate) scratch_cand: Vec<u32>,
+    pub(crate) scratch_near: Vec<(u32, u32)>,
     /// Scratch buffers for one tick (not part of the logical state).
     pub(crate) scratch_a: Vec<u32>,
     pub(crate) scratch_hits: Vec<u32>,

@@ -1,0 +1,104 @@
+//! Forward-model rate in CPU time: copy a state into a warm buffer, then one `advance`, on level 0 of each game.
+//!
+//! `cargo run --release -p rhea-vgdl --example fm_rate [DIR]` (DIR defaults to `$RHEA_GVGAI_DIR`, else the
+//! bundled games). Criterion (`cargo bench -p rhea-benches --bench vgdl`) measures the same loop in wall-clock
+//! time; on a shared machine this CPU-time figure (from `/proc/thread-self/stat`, Linux) is the steadier one.
+
+use std::path::PathBuf;
+
+use rand::rngs::SmallRng;
+use rand::{Rng, SeedableRng};
+use rhea_core::Game;
+use rhea_vgdl::{State, VgdlGame};
+
+const GAMES: [&str; 20] = [
+    "aliens",
+    "bait",
+    "butterflies",
+    "camelRace",
+    "chase",
+    "chopper",
+    "crossfire",
+    "digdug",
+    "escape",
+    "hungrybirds",
+    "infection",
+    "intersection",
+    "lemmings",
+    "missilecommand",
+    "modality",
+    "plaqueattack",
+    "roguelike",
+    "seaquest",
+    "survivezombies",
+    "waitforbreakfast",
+];
+
+/// This thread's user+system CPU time in seconds (clock ticks of 10 ms).
+fn cpu_seconds() -> f64 {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").unwrap_or_default();
+    let after = stat.rsplit_once(')').map(|(_, r)| r).unwrap_or("");
+    let f: Vec<&str> = after.split_whitespace().collect();
+    let ticks: f64 =
+        f.get(11).and_then(|v| v.parse().ok()).unwrap_or(0.0) + f.get(12).and_then(|v| v.parse().ok()).unwrap_or(0.0);
+    ticks / 100.0
+}
+
+fn main() {
+    let dir = std::env::args()
+        .nth(1)
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("RHEA_GVGAI_DIR").map(PathBuf::from))
+        .unwrap_or_else(|| PathBuf::from(rhea_vgdl::BUNDLED_GAMES_DIR));
+    println!("| game | copy+advance calls/s (CPU) | sprites copied |");
+    println!("|---|---|---|");
+    let mut rates = Vec::new();
+    for name in GAMES {
+        let (Ok(gt), Ok(lt)) = (
+            std::fs::read_to_string(dir.join(format!("{name}.txt"))),
+            std::fs::read_to_string(dir.join(format!("{name}_lvl0.txt"))),
+        ) else {
+            continue;
+        };
+        let game = match VgdlGame::from_sources(&gt, name, &lt, name) {
+            Ok(g) => g,
+            Err(e) => {
+                eprintln!("skipping {name}: {e}");
+                continue;
+            }
+        };
+        let mut rng = SmallRng::seed_from_u64(7);
+        let mut s = game.initial_state(&mut rng);
+        let mut states: Vec<State> = Vec::new();
+        while states.len() < 256 {
+            let legal = game.legal_actions(&s);
+            let a = legal[rng.random_range(0..legal.len())];
+            game.advance(&mut s, a, &mut rng);
+            if game.is_over(&s) {
+                s = game.initial_state(&mut rng);
+            }
+            states.push(s.clone());
+        }
+        let moving: usize = states.iter().map(|s| s.sprites().len()).sum::<usize>() / states.len();
+        let mut scratch = states[0].clone();
+        let start = cpu_seconds();
+        let mut calls = 0u64;
+        while cpu_seconds() - start < 1.0 {
+            for (i, st) in states.iter().enumerate() {
+                scratch.clone_from(st);
+                let legal = game.legal_actions(&scratch);
+                let a = legal[i % legal.len()];
+                game.advance(&mut scratch, a, &mut rng);
+                std::hint::black_box(&scratch);
+            }
+            calls += states.len() as u64;
+        }
+        let rate = calls as f64 / (cpu_seconds() - start);
+        rates.push(rate);
+        println!("| {name} | {:.0} K | {moving} |", rate / 1000.0);
+    }
+    rates.sort_by(f64::total_cmp);
+    if !rates.is_empty() {
+        println!("median: {:.0} K calls/s", rates[rates.len() / 2] / 1000.0);
+    }
+}
