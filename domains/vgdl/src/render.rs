@@ -144,7 +144,7 @@ impl Look {
     ///
     /// * Glyphs come from the type name: its first letter (lowercase, then uppercase), then its other letters and
     ///   digits, then digits and symbols, so each drawable type gets its own. As in GVGAI level files, `wall` is
-    ///   `w` and the (topmost) avatar type is `A`; the other types choose in reverse draw order, so upper layers
+    ///   `w` and the avatar type the level starts with is `A`; the other types choose in reverse draw order, so upper layers
     ///   choose first. The background, i.e. the type other than `wall` that covers most of the level when it is
     ///   built (at least a quarter of the cells), typically a floor, gets [`FILLER_GLYPH`] so the board stays
     ///   readable.
@@ -156,11 +156,16 @@ impl Look {
         let visible = |t: u16| !game.type_invisible(t);
         let legend: Vec<u16> = def.sprite_order.iter().copied().filter(|&t| visible(t)).collect();
         let filler = background_type(game, &legend);
-        let avatars: Vec<bool> = (0..names.len())
-            .map(|t| def.types[t].class.is_some_and(|c| c.is_avatar()) || names[t] == "avatar")
-            .collect();
         let priority: Vec<u16> = legend.iter().rev().copied().collect();
-        let glyphs = assign_glyphs(&names, &priority, &avatars, filler);
+        // `A` goes to the avatar the level starts with, else to the topmost avatar type.
+        let is_avatar = |t: u16| def.types[t as usize].class.is_some_and(|c| c.is_avatar());
+        let avatar = def
+            .level_sprites
+            .iter()
+            .map(|&(t, _, _)| t)
+            .find(|&t| is_avatar(t) && priority.contains(&t))
+            .or_else(|| priority.iter().copied().find(|&t| is_avatar(t)));
+        let glyphs = assign_glyphs(&names, &priority, avatar, filler);
         let colors =
             (0..names.len()).map(|t| game.type_color(t as u16).unwrap_or_else(|| palette(&names[t]))).collect();
         let mut drawn = vec![false; names.len()];
@@ -306,7 +311,7 @@ fn background_type(game: &VgdlGame, drawn: &[u16]) -> Option<u16> {
 }
 
 /// Gives each type in `priority` a unique glyph (see [`Look::new`]); other types get [`UNKNOWN_GLYPH`].
-fn assign_glyphs(names: &[String], priority: &[u16], avatars: &[bool], filler: Option<u16>) -> Vec<char> {
+fn assign_glyphs(names: &[String], priority: &[u16], avatar: Option<u16>, filler: Option<u16>) -> Vec<char> {
     let mut glyphs = vec![UNKNOWN_GLYPH; names.len()];
     let mut taken: Vec<char> = vec![' ', FILLER_GLYPH, UNKNOWN_GLYPH];
     if let Some(f) = filler {
@@ -314,7 +319,7 @@ fn assign_glyphs(names: &[String], priority: &[u16], avatars: &[bool], filler: O
     }
     // GVGAI's level files spell walls `w` and the avatar `A`; keep those two letters for them.
     let wall = priority.iter().copied().find(|&t| names[t as usize] == "wall" && Some(t) != filler);
-    let avatar = priority.iter().copied().find(|&t| avatars[t as usize] && Some(t) != filler);
+    let avatar = avatar.filter(|&t| Some(t) != filler);
     for (t, c) in [(wall, 'w'), (avatar, 'A')] {
         if let Some(t) = t {
             glyphs[t as usize] = c;
@@ -368,9 +373,8 @@ mod tests {
     #[test]
     fn glyphs_come_from_names_and_stay_unique() {
         let n = names(&["wall", "avatar", "alien", "Alien2", "alienBlue", "floor", "aa", "parent"]);
-        let avatars = [false, true, false, false, false, false, false, false];
         // Priority: upper layers first; `parent` (7) is never drawn.
-        let g = assign_glyphs(&n, &[1, 4, 3, 2, 6, 5, 0], &avatars, Some(5));
+        let g = assign_glyphs(&n, &[1, 4, 3, 2, 6, 5, 0], Some(1), Some(5));
         assert_eq!(g, ['w', 'A', 'L', 'l', 'a', '.', '0', UNKNOWN_GLYPH]);
     }
 
@@ -378,7 +382,7 @@ mod tests {
     fn wall_and_avatar_keep_their_level_file_letters() {
         let n = names(&["wall", "avatar", "waiter", "Wolf", "angel"]);
         // Upper layers first: angel, Wolf and waiter would otherwise take `a`/`A` and `w`/`W` before the others.
-        let g = assign_glyphs(&n, &[4, 3, 2, 1, 0], &[false, true, false, false, false], None);
+        let g = assign_glyphs(&n, &[4, 3, 2, 1, 0], Some(1), None);
         assert_eq!(g, ['w', 'A', 'i', 'W', 'a']);
     }
 
@@ -386,7 +390,7 @@ mod tests {
     fn many_similar_names_still_get_unique_glyphs() {
         let n: Vec<String> = (0..60).map(|i| format!("x{i}")).collect();
         let order: Vec<u16> = (0..60).collect();
-        let g = assign_glyphs(&n, &order, &[false; 60], None);
+        let g = assign_glyphs(&n, &order, None, None);
         let mut sorted = g.clone();
         sorted.sort();
         sorted.dedup();

@@ -137,3 +137,57 @@ fn aliens_renders_every_cell_and_unique_glyphs() {
     let frame = look.frame(&game, &state, 4);
     assert_eq!((frame.width as usize, frame.height as usize), (w * 4, h * 4));
 }
+
+#[test]
+fn all_twenty_gvgai_games_render_with_unique_glyphs() {
+    let Some(dir) = std::env::var_os("RHEA_GVGAI_DIR") else {
+        eprintln!("notice: RHEA_GVGAI_DIR is unset; skipping the 20-game render test");
+        return;
+    };
+    let dir = std::path::Path::new(&dir);
+    let games = [
+        "aliens",
+        "bait",
+        "butterflies",
+        "camelRace",
+        "chase",
+        "chopper",
+        "crossfire",
+        "digdug",
+        "escape",
+        "hungrybirds",
+        "infection",
+        "intersection",
+        "lemmings",
+        "missilecommand",
+        "modality",
+        "plaqueattack",
+        "roguelike",
+        "seaquest",
+        "survivezombies",
+        "waitforbreakfast",
+    ];
+    for name in games {
+        let text = std::fs::read_to_string(dir.join(format!("{name}.txt"))).unwrap();
+        let level = std::fs::read_to_string(dir.join(format!("{name}_lvl0.txt"))).unwrap();
+        let game = VgdlGame::from_sources(&text, name, &level, "lvl0").unwrap();
+        let look = Look::new(&game);
+        let legend = look.legend();
+        let glyphs: Vec<char> = legend.split("  ").map(|item| item.chars().next().unwrap()).collect();
+        let mut unique = glyphs.clone();
+        unique.sort();
+        unique.dedup();
+        assert_eq!(unique.len(), glyphs.len(), "{name}: {legend}");
+        assert!(!glyphs.contains(&rhea_vgdl::render::UNKNOWN_GLYPH), "{name}: {legend}");
+        if let Some(wall) = game.def().type_id("wall") {
+            assert_eq!(look.glyph(wall), 'w', "{name}: {legend}");
+        }
+        let board = look.text(&game, game.initial(), &TextOptions::plain());
+        let (w, h) = game.grid_size();
+        assert_eq!(board.lines().count(), h, "{name}");
+        assert!(board.lines().all(|l| l.chars().count() == w), "{name}");
+        assert_eq!(board.matches('A').count(), 1, "{name}: one avatar on level 0\n{board}");
+        let frame = look.frame(&game, game.initial(), 5);
+        assert_eq!((frame.width as usize, frame.height as usize), (w * 5, h * 5), "{name}");
+    }
+}
