@@ -200,9 +200,9 @@ pub struct GameDef {
     pub statics: Vec<StaticSprite>,
     /// `statics[static_off[t]..static_off[t+1]]` are type `t`'s.
     pub static_off: Vec<u32>,
-    /// Static sprites per level cell (row-major), indices into `statics`: `static_cells[cell_off[c]..cell_off[c+1]]`.
+    /// Static sprites by type and level cell (row-major), indices into `statics`.
     pub static_cells: Vec<u32>,
-    /// Offsets into `static_cells`, one per cell plus one.
+    /// Offsets into `static_cells`: type `t`, cell `c` spans `cell_off[t*(cells+1)+c]..cell_off[t*(cells+1)+c+1]`.
     pub cell_off: Vec<u32>,
 }
 

@@ -91,25 +91,37 @@ pub(crate) fn split_statics(def: &mut GameDef, st: &mut State) {
         let (cx, cy) = (s.x.div_euclid(bs), s.y.div_euclid(bs));
         (cx >= 0 && cy >= 0 && (cx as usize) < gw && (cy as usize) < gh).then(|| cy as usize * gw + cx as usize)
     };
-    let mut counts = vec![0u32; gw * gh + 1];
-    for s in &statics {
-        if let Some(c) = cell(s) {
-            counts[c + 1] += 1;
+    // Per type, a CSR list of its statics per cell: offsets at `t * (cells + 1) + c`.
+    let ncells = gw * gh;
+    let mut offs = vec![0u32; ntypes * (ncells + 1)];
+    let mut items = vec![0u32; 0];
+    for t in 0..ntypes {
+        let base = t * (ncells + 1);
+        let range = def.static_off[t] as usize..def.static_off[t + 1] as usize;
+        let start = items.len() as u32;
+        let mut counts = vec![0u32; ncells + 1];
+        for s in &statics[range.clone()] {
+            if let Some(c) = cell(s) {
+                counts[c + 1] += 1;
+            }
+        }
+        for c in 0..ncells {
+            counts[c + 1] += counts[c];
+        }
+        let mut cursor = counts.clone();
+        items.resize(start as usize + counts[ncells] as usize, 0);
+        for k in range {
+            if let Some(c) = cell(&statics[k]) {
+                items[start as usize + cursor[c] as usize] = k as u32;
+                cursor[c] += 1;
+            }
+        }
+        for c in 0..=ncells {
+            offs[base + c] = start + counts[c];
         }
     }
-    for c in 0..gw * gh {
-        counts[c + 1] += counts[c];
-    }
-    let mut cursor = counts.clone();
-    let mut cells = vec![0u32; counts[gw * gh] as usize];
-    for (k, s) in statics.iter().enumerate() {
-        if let Some(c) = cell(s) {
-            cells[cursor[c] as usize] = k as u32;
-            cursor[c] += 1;
-        }
-    }
-    def.cell_off = counts;
-    def.static_cells = cells;
+    def.cell_off = offs;
+    def.static_cells = items;
     let words = statics.len().div_ceil(64);
     st.static_alive = vec![0; words];
     for k in 0..statics.len() {
@@ -776,13 +788,11 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
                         for cy in cy0..=cy1 {
                             for cx in cx0..=cx1 {
                                 let c = (cy * gw + cx) as usize;
-                                for &k in &def.static_cells[def.cell_off[c] as usize..def.cell_off[c + 1] as usize] {
-                                    let ss = &def.statics[k as usize];
-                                    if let Some(ra) = subs_a.iter().position(|&t| t == ss.ty)
-                                        && st.static_is_alive(k as usize)
-                                        && rects_intersect(r2, (ss.x, ss.y, bs, bs))
-                                    {
-                                        near.push((ra as u32, k));
+                                for (ra, &ta) in subs_a.iter().enumerate() {
+                                    for &k in cell_items(def, ta, c) {
+                                        if st.static_is_alive(k as usize) {
+                                            near.push((ra as u32, k));
+                                        }
                                     }
                                 }
                             }
@@ -821,14 +831,10 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
                         for cy in cy0..=cy1 {
                             for cx in cx0..=cx1 {
                                 let c = (cy * gw + cx) as usize;
-                                for &k in &def.static_cells[def.cell_off[c] as usize..def.cell_off[c + 1] as usize] {
-                                    let ss: &StaticSprite = &def.statics[k as usize];
+                                // A static sprite fills its cell, so every one in an overlapped cell collides.
+                                for &k in cell_items(def, sub, c) {
                                     let r = STATIC | k;
-                                    if ss.ty == sub
-                                        && r != s1
-                                        && st.static_is_alive(k as usize)
-                                        && rects_intersect(r1, (ss.x, ss.y, bs, bs))
-                                    {
+                                    if r != s1 && st.static_is_alive(k as usize) {
                                         hits.push(r);
                                     }
                                 }
@@ -890,6 +896,16 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
     st.scratch_sweep = sweep;
     st.scratch_cand = cand;
     st.scratch_near = near;
+}
+
+/// Type `t`'s static sprites in cell `c`.
+#[inline]
+fn cell_items(def: &GameDef, t: u16, c: usize) -> &[u32] {
+    let base = t as usize * (def.grid.0 * def.grid.1 + 1);
+    match (def.cell_off.get(base + c), def.cell_off.get(base + c + 1)) {
+        (Some(&a), Some(&b)) => &def.static_cells[a as usize..b as usize],
+        _ => &[],
+    }
 }
 
 /// `floor(v / bs)` for the cell grid without a division in the common case (`m = 2^40 / bs + 1`); any
