@@ -20,7 +20,7 @@ fn play(map: &str, budget: u64, run_seed: u64) -> rhea_core::EpisodeResult {
 #[test]
 fn rhea_with_macro_actions_collects_every_waypoint_of_the_open_map() {
     // The bundled pipeline (P=10, L=8, macro-actions of 15 ticks) with a third of its budget, to stay
-    // fast in debug builds; the full budget of 900 wins every bundled map (see benches/README.md).
+    // fast in debug builds (the experiment in benches/README.md runs the full budget on every map).
     let r = play("open", 300, 1);
     assert_eq!(r.outcome, Outcome::Win, "{r:?}");
     assert_eq!(r.score, 10.0);
