@@ -2,7 +2,9 @@
 //!
 //! The route is an open path (it does not return to the start). Distances between waypoints are the
 //! mean of the two directions' path distances, so the 2-opt sees a symmetric matrix. The route ignores
-//! the ship's inertia (the competition's winner used a physics-aware estimate with turning costs; we do not).
+//! the ship's inertia (the competition's winner used a physics-aware estimate with turning costs; we do not:
+//! a 2-opt on length plus 60 or 150 px per radian of turning at each waypoint, on straight-line headings,
+//! changed RHEA's times on the bundled maps by no more than the noise between seeds).
 
 /// Unreachable legs cost this many pixels, so that the route still orders every waypoint.
 pub const UNREACHABLE_LEG: f64 = 1e6;
