@@ -738,7 +738,6 @@ fn build_type(
             template: Sprite::default(),
         });
     };
-    let _ = pos;
     let mut props = default_props(class);
     let mut tpl = Sprite { ttl: -1, ..Sprite::default() };
     let mut color = class.default_color();
@@ -821,7 +820,7 @@ fn build_type(
         SpriteClass::ShootAvatar => {
             let Some(p) = stype else {
                 if !is_leaf {
-                    return Ok(parent_only(name, class, itypes, subtypes, singleton));
+                    return Ok(parent_only(name, itypes, subtypes, singleton));
                 }
                 return Err(located(file, pos, format!("ShootAvatar `{name}` needs stype")));
             };
@@ -837,7 +836,7 @@ fn build_type(
         SpriteClass::FlakAvatar => {
             let Some(p) = stype else {
                 if !is_leaf {
-                    return Ok(parent_only(name, class, itypes, subtypes, singleton));
+                    return Ok(parent_only(name, itypes, subtypes, singleton));
                 }
                 return Err(located(file, pos, format!("FlakAvatar `{name}` needs stype")));
             };
@@ -851,7 +850,7 @@ fn build_type(
         SpriteClass::Chaser | SpriteClass::Fleeing | SpriteClass::Portal => {
             let Some(p) = stype else {
                 if !is_leaf {
-                    return Ok(parent_only(name, class, itypes, subtypes, singleton));
+                    return Ok(parent_only(name, itypes, subtypes, singleton));
                 }
                 return Err(located(file, pos, format!("{} `{name}` needs stype", class.name())));
             };
@@ -907,8 +906,7 @@ fn build_type(
 
 /// A parent node whose class needs parameters only its children give: it keeps its class for inheritance but
 /// cannot be instantiated.
-fn parent_only(name: String, class: SpriteClass, itypes: Vec<u16>, subtypes: Vec<u16>, singleton: bool) -> TypeDef {
-    let _ = class;
+fn parent_only(name: String, itypes: Vec<u16>, subtypes: Vec<u16>, singleton: bool) -> TypeDef {
     TypeDef {
         name,
         class: None,

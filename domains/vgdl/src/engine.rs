@@ -25,7 +25,14 @@ enum Movement {
 /// Builds the state after GVGAI's `buildStringLevel` and `prepareGame`: level sprites, the avatar, TIME queue.
 pub(crate) fn initial_state(def: &GameDef) -> State {
     let ntypes = def.types.len();
-    let mut st = State { avatar: NONE, tick: -1, last_action: -1, type_off: vec![0; ntypes + 1], ..State::default() };
+    let mut st = State {
+        avatar: NONE,
+        tick: -1,
+        last_action: -1,
+        type_off: vec![0; ntypes + 1],
+        static_live: vec![0; ntypes],
+        ..State::default()
+    };
     st.sprites.reserve(def.level_sprites.len() * 2 + 64);
     let mut avatars_seen = 0usize;
     for &(ty, x, y) in &def.level_sprites {
@@ -697,12 +704,10 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
         }
         st.time_queue.remove(0);
         let te = &def.time_effects[ti as usize];
-        let mut exec = false;
         match te.itype {
             None => {
                 run_effect(def, st, te.effect, NONE, NONE, rng);
                 st.score += te.score as f64;
-                exec = true;
             }
             Some(t) => {
                 for &sub in &def.types[t as usize].subtypes {
@@ -714,14 +719,13 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
                         if !s.has(Sprite::KILLED) && !s.has(Sprite::DISABLED) {
                             run_effect(def, st, te.effect, i, NONE, rng);
                             st.score += te.score as f64;
-                            exec = true;
                         }
                     }
                 }
             }
         }
+        // A repeating effect is rescheduled from this tick whether or not it found sprites.
         if te.repeating {
-            let _ = exec;
             queue_time(st, st.tick + te.timer, ti);
         }
     }

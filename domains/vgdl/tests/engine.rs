@@ -283,6 +283,17 @@ fn random_missile_and_missile_avatar_move_on_their_own() {
     assert_eq!(moved, 20, "two moves of one cell in a random base direction, got {bolt:?}");
 }
 
+#[test]
+fn singletons_refuse_a_second_sprite() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    king > Immovable singleton=True\n    nest > SpawnPoint stype=king\n  LevelMapping\n    k > king\n    n > nest\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "k k n A\n",
+    );
+    let states = play(&g, &[], 3, 1);
+    let kings: Vec<_> = states.iter().map(|s| count(&g, s, "king")).collect();
+    assert_eq!(kings, [1, 1, 1, 1]);
+}
+
 mod simple_state {
     use rhea_core::{Evaluator, Search};
     use rhea_vgdl::SimpleState;
