@@ -47,6 +47,12 @@ pub enum SpriteClass {
     RandomMissile,
     /// An avatar that flies along its orientation whatever the action.
     MissileAvatar,
+    /// An avatar that keeps moving along its orientation; actions only turn it.
+    OngoingAvatar,
+    /// A MovingAvatar restricted to up and down.
+    VerticalAvatar,
+    /// An avatar with no actions but NIL.
+    NullAvatar,
 }
 
 /// Parameters every sprite accepts. Drawing-only keys are accepted and ignored by the engine.
@@ -107,6 +113,9 @@ impl SpriteClass {
         ("Spreader", SpriteClass::Spreader),
         ("RandomMissile", SpriteClass::RandomMissile),
         ("MissileAvatar", SpriteClass::MissileAvatar),
+        ("OngoingAvatar", SpriteClass::OngoingAvatar),
+        ("VerticalAvatar", SpriteClass::VerticalAvatar),
+        ("NullAvatar", SpriteClass::NullAvatar),
     ];
 
     /// The class called `name` in VGDL.
@@ -124,7 +133,7 @@ impl SpriteClass {
         use SpriteClass::*;
         match self {
             Immovable | Passive | Door | Missile | RandomMissile | MovingAvatar | OrientedAvatar | HorizontalAvatar
-            | MissileAvatar => &[],
+            | MissileAvatar | OngoingAvatar | VerticalAvatar | NullAvatar => &[],
             Spreader => &["limit", "spreadprob", "stype"],
             Resource => &["value", "limit"],
             Flicker | OrientedFlicker => &["limit"],
@@ -140,7 +149,18 @@ impl SpriteClass {
     /// Whether the class is an avatar (a GVGAI `MovingAvatar` subclass).
     pub fn is_avatar(self) -> bool {
         use SpriteClass::*;
-        matches!(self, MovingAvatar | OrientedAvatar | HorizontalAvatar | ShootAvatar | FlakAvatar | MissileAvatar)
+        matches!(
+            self,
+            MovingAvatar
+                | OrientedAvatar
+                | HorizontalAvatar
+                | ShootAvatar
+                | FlakAvatar
+                | MissileAvatar
+                | OngoingAvatar
+                | VerticalAvatar
+                | NullAvatar
+        )
     }
 
     /// The default colour GVGAI's `loadDefaults` gives the class (`None`: a random colour).
@@ -153,8 +173,9 @@ impl SpriteClass {
             SpawnPoint => Some([0, 0, 0]),
             Bomber | RandomBomber => Some([250, 160, 0]),
             Portal => Some([0, 0, 200]),
-            MovingAvatar | OrientedAvatar | HorizontalAvatar | ShootAvatar | MissileAvatar => Some([250, 250, 250]),
-            FlakAvatar => Some([0, 200, 0]),
+            MovingAvatar | OrientedAvatar | HorizontalAvatar | VerticalAvatar | ShootAvatar | MissileAvatar
+            | OngoingAvatar => Some([250, 250, 250]),
+            FlakAvatar | NullAvatar => Some([0, 200, 0]),
             Missile | RandomMissile | RandomNPC | Chaser | Fleeing => None,
         }
     }
@@ -167,6 +188,8 @@ impl SpriteClass {
             ShootAvatar => &[USE, LEFT, RIGHT, DOWN, UP],
             FlakAvatar => &[USE, LEFT, RIGHT],
             HorizontalAvatar => &[LEFT, RIGHT],
+            VerticalAvatar => &[UP, DOWN],
+            NullAvatar => &[NIL],
             _ => &[LEFT, RIGHT, DOWN, UP],
         }
     }

@@ -749,6 +749,7 @@ fn build_type(
         SpriteClass::OrientedAvatar
         | SpriteClass::ShootAvatar
         | SpriteClass::MissileAvatar
+        | SpriteClass::OngoingAvatar
         | SpriteClass::Bomber
         | SpriteClass::RandomBomber => Dir::RIGHT,
         // GVGAI's DNIL: "no direction chosen yet".
@@ -1009,8 +1010,8 @@ fn default_props(class: SpriteClass) -> Props {
             p.is_static = true;
             p.portal = true;
         }
-        MovingAvatar | HorizontalAvatar | FlakAvatar => p.speed = 1.0,
-        OrientedAvatar | ShootAvatar | MissileAvatar => {
+        MovingAvatar | HorizontalAvatar | VerticalAvatar | NullAvatar | FlakAvatar => p.speed = 1.0,
+        OrientedAvatar | ShootAvatar | MissileAvatar | OngoingAvatar => {
             p.speed = 1.0;
             p.is_oriented = true;
             p.rotate_in_place = true;

@@ -123,6 +123,12 @@ pub enum EffectKind {
         /// Also line up with the second sprite across the new heading.
         align: bool,
     },
+    /// Kills the first sprite if it stood still or the two met head-on.
+    KillIfFrontal,
+    /// Kills the first sprite if it stood still or the two did not meet head-on.
+    KillIfNotFrontal,
+    /// Kills the first sprite if the second came down onto it from above.
+    KillIfFromAbove,
     /// Adds hit points while they stay below the limit.
     AddHealthPoints {
         /// Points added.
@@ -196,6 +202,9 @@ pub const EFFECTS: &[(&str, &[&str])] = &[
     ("spawnIfHasMore", &["resource", "limit", "stype", "spend"]),
     ("spawnIfHasLess", &["resource", "limit", "stype"]),
     ("attractGaze", &["align"]),
+    ("killIfFrontal", &[]),
+    ("killIfNotFrontal", &[]),
+    ("killIfFromAbove", &[]),
     ("addHealthPoints", &["value", "killSecond"]),
     ("addHealthPointsToMax", &["value", "killSecond"]),
     ("subtractHealthPoints", &["value", "stype", "limit", "scoreChangeIfKilled"]),
@@ -356,6 +365,9 @@ pub(crate) fn compile_effect(
             itype: need_type("stype")?,
         },
         "attractGaze" => EffectKind::AttractGaze { align: bool_or("align", false)? },
+        "killIfFrontal" => EffectKind::KillIfFrontal,
+        "killIfNotFrontal" => EffectKind::KillIfNotFrontal,
+        "killIfFromAbove" => EffectKind::KillIfFromAbove,
         "addHealthPoints" => {
             EffectKind::AddHealthPoints { value: int_or("value", 1)?, kill_second: bool_or("killSecond", false)? }
         }

@@ -534,7 +534,8 @@ fn update_sprite(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore) {
             active_movement(def, s, d, speed);
             spawn_point_update(def, st, i, rng);
         }
-        MovingAvatar | OrientedAvatar | HorizontalAvatar | ShootAvatar | FlakAvatar | MissileAvatar => {}
+        MovingAvatar | OrientedAvatar | HorizontalAvatar | VerticalAvatar | NullAvatar | ShootAvatar | FlakAvatar
+        | MissileAvatar | OngoingAvatar => {}
     }
 }
 
@@ -571,6 +572,14 @@ fn update_avatar(def: &GameDef, st: &mut State, i: u32, action: u32) {
     let s = &mut st.sprites[i as usize];
     if class == SpriteClass::MissileAvatar {
         // It asks for an action (logged) but only flies on.
+        update_passive(def, s);
+        return;
+    }
+    if class == SpriteClass::OngoingAvatar {
+        // An action only turns it; it always moves on along its orientation.
+        if !dir.is_none() && props(def, s).is_oriented {
+            s.ori = dir;
+        }
         update_passive(def, s);
         return;
     }
@@ -1188,6 +1197,26 @@ fn execute(
                 return false;
             }
             add_sprite(def, st, *itype, a.x as f64, a.y as f64, false);
+        }
+        KillIfFrontal | KillIfNotFrontal => {
+            let (a, b) = (sprite(def, st, s1), sprite(def, st, s2));
+            let fv = a.last_direction().normalised();
+            let ov = b.last_direction().normalised();
+            let head_on = Dir { x: fv.x + ov.x, y: fv.y + ov.y }.is_none();
+            let wanted = if matches!(kind, KillIfFrontal) { head_on } else { !head_on };
+            if !(fv.is_none() || wanted) {
+                return false;
+            }
+            kill(def, st, s1, false);
+        }
+        KillIfFromAbove => {
+            let (a, b) = (sprite(def, st, s1), sprite(def, st, s2));
+            let other_higher = a.ly as f64 > b.ly as f64 + (b.h / 2) as f64;
+            let going_down = b.y > b.ly;
+            if !(other_higher && going_down) {
+                return false;
+            }
+            kill(def, st, s1, false);
         }
         AttractGaze { align } => {
             let (a, b) = (sprite(def, st, s1), sprite(def, st, s2));

@@ -294,6 +294,23 @@ fn singletons_refuse_a_second_sprite() {
     assert_eq!(kings, [1, 1, 1, 1]);
 }
 
+#[test]
+fn ongoing_avatar_keeps_moving_and_turns_on_actions() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    avatar > OngoingAvatar\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "A    \n     \n     \n",
+    );
+    let states = play(&g, &[actions::NIL, actions::NIL, actions::DOWN], 3, 1);
+    let pos: Vec<_> = states.iter().map(|s| g.avatar_position(s).unwrap()).collect();
+    // Default orientation RIGHT; the first passive update is skipped.
+    assert_eq!(pos, [(0, 0), (0, 0), (10, 0), (10, 10)]);
+    let v = game(
+        "BasicGame\n  SpriteSet\n    avatar > VerticalAvatar\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "A\n",
+    );
+    assert_eq!(v.legal_actions(v.initial()), [actions::UP, actions::DOWN]);
+}
+
 mod simple_state {
     use rhea_core::{Evaluator, Search};
     use rhea_vgdl::SimpleState;
