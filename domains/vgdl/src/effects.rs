@@ -129,6 +129,30 @@ pub enum EffectKind {
     KillIfNotFrontal,
     /// Kills the first sprite if the second came down onto it from above.
     KillIfFromAbove,
+    /// Spawns `itype` where the second sprite was before this tick, if it has left that spot.
+    SpawnBehind {
+        /// The spawned type.
+        itype: u16,
+    },
+    /// Spawns `itype` one cell from the second sprite (`dx`, `dy` in cells), from its last position with
+    /// `step_back` (GVGAI spawnAbove/Below/Left/Right).
+    SpawnNextTo {
+        /// The spawned type.
+        itype: u16,
+        /// Cell offset, x.
+        dx: i32,
+        /// Cell offset, y.
+        dy: i32,
+        /// Use the second sprite's last position (nothing if it has not left it).
+        step_back: bool,
+    },
+    /// For the rest of this tick, pairs (the first sprite's type, `itype`) skip effects named `effect`.
+    ShieldFrom {
+        /// The shielded-against type.
+        itype: u16,
+        /// Index in [`EFFECTS`] of the blocked effect.
+        effect: u16,
+    },
     /// Adds hit points while they stay below the limit.
     AddHealthPoints {
         /// Points added.
@@ -178,6 +202,8 @@ pub struct EffectDef {
     pub repeat: i32,
     /// Where the effect name is.
     pub pos: Pos,
+    /// Index of the effect's name in [`EFFECTS`] (what `shieldFrom` matches).
+    pub name_id: u16,
 }
 
 /// Every supported effect with its own parameters.
@@ -203,6 +229,12 @@ pub const EFFECTS: &[(&str, &[&str])] = &[
     ("spawnIfHasLess", &["resource", "limit", "stype"]),
     ("attractGaze", &["align"]),
     ("killIfFrontal", &[]),
+    ("spawnBehind", &["stype"]),
+    ("spawnAbove", &["stype", "stepBack"]),
+    ("spawnBelow", &["stype", "stepBack"]),
+    ("spawnLeft", &["stype", "stepBack"]),
+    ("spawnRight", &["stype", "stepBack"]),
+    ("shieldFrom", &["stype", "ftype"]),
     ("killIfNotFrontal", &[]),
     ("killIfFromAbove", &[]),
     ("addHealthPoints", &["value", "killSecond"]),
@@ -246,7 +278,10 @@ impl EffectKind {
     pub fn created_types(&self) -> Vec<u16> {
         match self {
             EffectKind::TransformTo { itype, .. } | EffectKind::Spawn { itype } => vec![*itype],
-            EffectKind::SpawnIfHasMore { itype, .. } | EffectKind::SpawnIfHasLess { itype, .. } => vec![*itype],
+            EffectKind::SpawnIfHasMore { itype, .. }
+            | EffectKind::SpawnIfHasLess { itype, .. }
+            | EffectKind::SpawnBehind { itype }
+            | EffectKind::SpawnNextTo { itype, .. } => vec![*itype],
             EffectKind::TransformToAll { itype_to, .. } => vec![*itype_to],
             _ => Vec::new(),
         }
@@ -366,6 +401,26 @@ pub(crate) fn compile_effect(
         },
         "attractGaze" => EffectKind::AttractGaze { align: bool_or("align", false)? },
         "killIfFrontal" => EffectKind::KillIfFrontal,
+        "spawnBehind" => EffectKind::SpawnBehind { itype: need_type("stype")? },
+        "spawnAbove" | "spawnBelow" | "spawnLeft" | "spawnRight" => {
+            let (dx, dy) = match name {
+                "spawnAbove" => (0, -1),
+                "spawnBelow" => (0, 1),
+                "spawnLeft" => (-1, 0),
+                _ => (1, 0),
+            };
+            EffectKind::SpawnNextTo { itype: need_type("stype")?, dx, dy, step_back: bool_or("stepBack", false)? }
+        }
+        "shieldFrom" => {
+            let itype = need_type("stype")?;
+            let Some(p) = get("ftype") else {
+                return Err(VgdlError::new(vr.file, epos.line, epos.column, "effect shieldFrom needs `ftype`"));
+            };
+            let Some(effect) = EFFECTS.iter().position(|(n, _)| *n == p.value) else {
+                return Err(vr.err(p, format!("`ftype` names unknown effect `{}`", p.value)));
+            };
+            EffectKind::ShieldFrom { itype, effect: effect as u16 }
+        }
         "killIfNotFrontal" => EffectKind::KillIfNotFrontal,
         "killIfFromAbove" => EffectKind::KillIfFromAbove,
         "addHealthPoints" => {
@@ -409,5 +464,6 @@ pub(crate) fn compile_effect(
     } else {
         None
     };
-    Ok((EffectDef { kind, score, prob, repeat, pos: ia.effect_pos }, time))
+    let name_id = EFFECTS.iter().position(|(n, _)| *n == name).unwrap_or(0) as u16;
+    Ok((EffectDef { kind, score, prob, repeat, pos: ia.effect_pos, name_id }, time))
 }

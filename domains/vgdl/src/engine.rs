@@ -770,6 +770,9 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
         let subs_b = &def.types[*b as usize].subtypes;
         let subs_a = &def.types[*a as usize].subtypes;
         for &e in efs {
+            if !st.shields.is_empty() && st.shields.contains(&(*a, *b, def.effects[e].name_id)) {
+                continue;
+            }
             lens.clear();
             let mut any_second = false;
             let mut any_static = false;
@@ -1013,15 +1016,16 @@ fn execute(
     rng: &mut dyn RngCore,
 ) -> bool {
     use EffectKind::*;
-    let needs_two = matches!(
-        kind,
-        KillBoth
-            | BounceForward
-            | ChangeResource { .. }
-            | CollectResource { .. }
-            | KillIfOtherHasMore { .. }
-            | TeleportToExit
-    );
+    let needs_two = matches!(kind, SpawnBehind { .. } | SpawnNextTo { .. })
+        || matches!(
+            kind,
+            KillBoth
+                | BounceForward
+                | ChangeResource { .. }
+                | CollectResource { .. }
+                | KillIfOtherHasMore { .. }
+                | TeleportToExit
+        );
     let uses_none = matches!(kind, KillAll { .. } | TransformToAll { .. } | UndoAll { .. });
     // GVGAI logs a warning and does nothing when a sprite is missing (EOS/TIME), still applying the score.
     if (s1 == NONE && !uses_none) || (needs_two && s2 == NONE) {
@@ -1209,6 +1213,34 @@ fn execute(
             }
             kill(def, st, s1, false);
         }
+        SpawnBehind { itype } => {
+            if rng.java_next_double() >= prob {
+                return true;
+            }
+            let b = sprite(def, st, s2);
+            if !b.intersects(&Sprite { x: b.lx, y: b.ly, w: b.lw, h: b.lh, ..b }) {
+                add_sprite(def, st, *itype, b.lx as f64, b.ly as f64, false);
+            }
+        }
+        SpawnNextTo { itype, dx, dy, step_back } => {
+            if rng.java_next_double() >= prob {
+                return true;
+            }
+            let b = sprite(def, st, s2);
+            let at = if *step_back {
+                (!b.intersects(&Sprite { x: b.lx, y: b.ly, w: b.lw, h: b.lh, ..b })).then_some((b.lx, b.ly))
+            } else {
+                Some((b.x, b.y))
+            };
+            if let Some((x, y)) = at {
+                let bs = def.block_size;
+                add_sprite(def, st, *itype, (x + dx * bs) as f64, (y + dy * bs) as f64, false);
+            }
+        }
+        ShieldFrom { itype, effect } => {
+            let t = sprite(def, st, s1).ty;
+            st.shields.push((t, *itype, *effect));
+        }
         KillIfFromAbove => {
             let (a, b) = (sprite(def, st, s1), sprite(def, st, s2));
             let other_higher = a.ly as f64 > b.ly as f64 + (b.h / 2) as f64;
@@ -1323,6 +1355,7 @@ fn execute(
 }
 
 fn clear_all(def: &GameDef, st: &mut State) {
+    st.shields.clear();
     if !st.any_killed {
         return;
     }

@@ -157,6 +157,8 @@ pub struct State {
     pub(crate) time_queue: Vec<(i32, u16)>,
     /// Whether a sprite was put on the kill list this tick.
     pub(crate) any_killed: bool,
+    /// Active `shieldFrom` shields this tick: (first type, second type, effect name index).
+    pub(crate) shields: Vec<(u16, u16, u16)>,
     /// One bit per static sprite (`GameDef::statics`): still in the game.
     pub(crate) static_alive: Vec<u64>,
     /// One bit per static sprite: on the kill list this tick.
@@ -198,6 +200,7 @@ impl Clone for State {
         self.num_sprites = o.num_sprites;
         self.time_queue.clone_from(&o.time_queue);
         self.any_killed = o.any_killed;
+        self.shields.clone_from(&o.shields);
         self.static_alive.clone_from(&o.static_alive);
         self.static_killed.clone_from(&o.static_killed);
         self.static_live.clone_from(&o.static_live);

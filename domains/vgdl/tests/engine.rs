@@ -311,6 +311,24 @@ fn ongoing_avatar_keeps_moving_and_turns_on_actions() {
     assert_eq!(v.legal_actions(v.initial()), [actions::UP, actions::DOWN]);
 }
 
+#[test]
+fn shield_from_blocks_an_effect_for_the_tick() {
+    let text = |shield: &str| {
+        format!(
+            "BasicGame square_size=10\n  SpriteSet\n    charm > Immovable\n    lava > Immovable\n  InteractionSet\n{shield}    avatar lava > killSprite\n  LevelMapping\n    x > charm lava\n    l > lava\n  TerminationSet\n    SpriteCounter stype=avatar limit=0 win=False\n"
+        )
+    };
+    // A charm shares the first lava cell: shielded, the avatar survives it but not the plain lava after it.
+    let level = "Axl\n";
+    let shielded = game(&text("    avatar charm > shieldFrom stype=lava ftype=killSprite\n"), level);
+    let plain = game(&text(""), level);
+    let r = actions::RIGHT;
+    let s = play(&shielded, &[r, r], 2, 1);
+    assert_eq!((shielded.is_over(&s[1]), shielded.is_over(&s[2])), (false, true));
+    let p = play(&plain, &[r], 1, 1);
+    assert!(plain.is_over(&p[1]));
+}
+
 mod simple_state {
     use rhea_core::{Evaluator, Search};
     use rhea_vgdl::SimpleState;
