@@ -53,6 +53,14 @@ pub enum SpriteClass {
     VerticalAvatar,
     /// An avatar with no actions but NIL.
     NullAvatar,
+    /// An OngoingAvatar that shoots `stype` ahead on USE.
+    OngoingShootAvatar,
+    /// A ShootAvatar that cannot move: each action fires the weapon at its index in `stype`.
+    ShootOnlyAvatar,
+    /// A static Resource.
+    ResourcePack,
+    /// A static, oriented scenery sprite.
+    Conveyor,
 }
 
 /// Parameters every sprite accepts. Drawing-only keys are accepted and ignored by the engine.
@@ -116,6 +124,10 @@ impl SpriteClass {
         ("OngoingAvatar", SpriteClass::OngoingAvatar),
         ("VerticalAvatar", SpriteClass::VerticalAvatar),
         ("NullAvatar", SpriteClass::NullAvatar),
+        ("OngoingShootAvatar", SpriteClass::OngoingShootAvatar),
+        ("ShootOnlyAvatar", SpriteClass::ShootOnlyAvatar),
+        ("ResourcePack", SpriteClass::ResourcePack),
+        ("Conveyor", SpriteClass::Conveyor),
     ];
 
     /// The class called `name` in VGDL.
@@ -135,13 +147,14 @@ impl SpriteClass {
             Immovable | Passive | Door | Missile | RandomMissile | MovingAvatar | OrientedAvatar | HorizontalAvatar
             | MissileAvatar | OngoingAvatar | VerticalAvatar | NullAvatar => &[],
             Spreader => &["limit", "spreadprob", "stype"],
-            Resource => &["value", "limit"],
+            Resource | ResourcePack => &["value", "limit"],
+            Conveyor => &["jump_strength"],
             Flicker | OrientedFlicker => &["limit"],
             RandomNPC => &["cons"],
             Chaser | Fleeing => &["cons", "stype", "fleeing", "maxDistance"],
             SpawnPoint | Bomber | RandomBomber => &["prob", "total", "stype", "spawnorientation"],
             Portal => &["stype"],
-            ShootAvatar => &["stype", "ammo"],
+            ShootAvatar | OngoingShootAvatar | ShootOnlyAvatar => &["stype", "ammo"],
             FlakAvatar => &["stype", "ammo", "minAmmo", "ammoCost"],
         }
     }
@@ -160,6 +173,8 @@ impl SpriteClass {
                 | OngoingAvatar
                 | VerticalAvatar
                 | NullAvatar
+                | OngoingShootAvatar
+                | ShootOnlyAvatar
         )
     }
 
@@ -169,12 +184,13 @@ impl SpriteClass {
         match self {
             Immovable | Door => Some([90, 90, 90]),
             Passive | Flicker | OrientedFlicker | Spreader => Some([200, 0, 0]),
-            Resource => Some([255, 255, 0]),
+            Resource | ResourcePack => Some([255, 255, 0]),
+            Conveyor => Some([0, 0, 200]),
             SpawnPoint => Some([0, 0, 0]),
             Bomber | RandomBomber => Some([250, 160, 0]),
             Portal => Some([0, 0, 200]),
             MovingAvatar | OrientedAvatar | HorizontalAvatar | VerticalAvatar | ShootAvatar | MissileAvatar
-            | OngoingAvatar => Some([250, 250, 250]),
+            | OngoingAvatar | OngoingShootAvatar | ShootOnlyAvatar => Some([250, 250, 250]),
             FlakAvatar | NullAvatar => Some([0, 200, 0]),
             Missile | RandomMissile | RandomNPC | Chaser | Fleeing => None,
         }
@@ -185,7 +201,8 @@ impl SpriteClass {
         use crate::game::actions::*;
         use SpriteClass::*;
         match self {
-            ShootAvatar => &[USE, LEFT, RIGHT, DOWN, UP],
+            ShootAvatar | OngoingShootAvatar => &[USE, LEFT, RIGHT, DOWN, UP],
+            ShootOnlyAvatar => &[LEFT, UP, RIGHT, DOWN, USE],
             FlakAvatar => &[USE, LEFT, RIGHT],
             HorizontalAvatar => &[LEFT, RIGHT],
             VerticalAvatar => &[UP, DOWN],

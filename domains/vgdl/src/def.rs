@@ -370,7 +370,7 @@ impl GameDef {
             }
         };
         for t in 0..ntypes as u16 {
-            if class_of(&reg, t) == Some(SpriteClass::Resource) {
+            if matches!(class_of(&reg, t), Some(SpriteClass::Resource | SpriteClass::ResourcePack)) {
                 res_types.push(t);
             }
         }
@@ -466,7 +466,7 @@ impl GameDef {
         }
         let mut resource_limit = vec![0; ntypes];
         for (t, td) in types.iter().enumerate() {
-            if td.class == Some(SpriteClass::Resource) {
+            if matches!(td.class, Some(SpriteClass::Resource | SpriteClass::ResourcePack)) {
                 resource_limit[t] = td.props.limit;
             }
         }
@@ -633,7 +633,10 @@ impl GameDef {
         for (t, td) in self.types.iter_mut().enumerate() {
             td.inert = !touched[t]
                 && td.template.ttl < 0
-                && matches!(td.class, Some(SpriteClass::Immovable | SpriteClass::Door | SpriteClass::Portal))
+                && matches!(
+                    td.class,
+                    Some(SpriteClass::Immovable | SpriteClass::Door | SpriteClass::Portal | SpriteClass::Conveyor)
+                )
                 && td.props.is_static;
         }
     }
@@ -750,6 +753,8 @@ fn build_type(
         | SpriteClass::ShootAvatar
         | SpriteClass::MissileAvatar
         | SpriteClass::OngoingAvatar
+        | SpriteClass::OngoingShootAvatar
+        | SpriteClass::ShootOnlyAvatar
         | SpriteClass::Bomber
         | SpriteClass::RandomBomber => Dir::RIGHT,
         // GVGAI's DNIL: "no direction chosen yet".
@@ -795,7 +800,7 @@ fn build_type(
             "physicstype" if !(p.value == "0" || p.value.eq_ignore_ascii_case("GRID") || p.value == "GridPhysics") => {
                 return Err(vr.err(p, format!("physicstype `{}` is not supported (only grid physics)", p.value)));
             }
-            "mass" | "shrinkfactor" | "randomtiling" | "frameRate" | "rotation" => {
+            "mass" | "shrinkfactor" | "randomtiling" | "frameRate" | "rotation" | "jump_strength" => {
                 vr.real(p)?;
             }
             "autotiling" | "draw_arrow" => {
@@ -818,7 +823,7 @@ fn build_type(
     }
     let unknown = |p: &Param, n: &str| vr.err(p, format!("unknown sprite `{n}` in `{}` of `{name}`", p.key));
     match class {
-        SpriteClass::ShootAvatar => {
+        SpriteClass::ShootAvatar | SpriteClass::OngoingShootAvatar | SpriteClass::ShootOnlyAvatar => {
             let Some(p) = stype else {
                 if !is_leaf {
                     return Ok(parent_only(name, itypes, subtypes, singleton));
@@ -829,7 +834,10 @@ fn build_type(
                 props.shoot_types.push(lookup(s).ok_or_else(|| unknown(p, s))?);
             }
             if let Some(a) = ammo {
-                let id = lookup(a.value.split(',').next().unwrap_or("")).ok_or_else(|| unknown(a, &a.value))?;
+                if a.value.contains(',') {
+                    return Err(vr.err(a, "one ammo type per avatar is supported (GVGAI allows one per weapon)"));
+                }
+                let id = lookup(&a.value).ok_or_else(|| unknown(a, &a.value))?;
                 props.ammo = Some(id);
                 res_types.push(id);
             }
@@ -960,10 +968,15 @@ fn default_props(class: SpriteClass) -> Props {
             p.portal = true;
         }
         Passive => {}
-        Resource => {
+        Resource | ResourcePack => {
             p.limit = 2;
             p.value = 1;
             p.is_resource = true;
+            p.is_static = class == ResourcePack;
+        }
+        Conveyor => {
+            p.is_static = true;
+            p.is_oriented = true;
         }
         Flicker | Spreader => p.limit = 1,
         RandomMissile => {
@@ -1011,7 +1024,7 @@ fn default_props(class: SpriteClass) -> Props {
             p.portal = true;
         }
         MovingAvatar | HorizontalAvatar | VerticalAvatar | NullAvatar | FlakAvatar => p.speed = 1.0,
-        OrientedAvatar | ShootAvatar | MissileAvatar | OngoingAvatar => {
+        OrientedAvatar | ShootAvatar | MissileAvatar | OngoingAvatar | OngoingShootAvatar | ShootOnlyAvatar => {
             p.speed = 1.0;
             p.is_oriented = true;
             p.rotate_in_place = true;

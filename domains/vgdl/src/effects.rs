@@ -153,6 +153,11 @@ pub enum EffectKind {
         /// Index in [`EFFECTS`] of the blocked effect.
         effect: u16,
     },
+    /// Moves the first sprite onto the second (and takes its orientation with `orient`).
+    Align {
+        /// Also copy the orientation.
+        orient: bool,
+    },
     /// Adds hit points while they stay below the limit.
     AddHealthPoints {
         /// Points added.
@@ -235,6 +240,7 @@ pub const EFFECTS: &[(&str, &[&str])] = &[
     ("spawnLeft", &["stype", "stepBack"]),
     ("spawnRight", &["stype", "stepBack"]),
     ("shieldFrom", &["stype", "ftype"]),
+    ("align", &["orient"]),
     ("killIfNotFrontal", &[]),
     ("killIfFromAbove", &[]),
     ("addHealthPoints", &["value", "killSecond"]),
@@ -262,6 +268,7 @@ impl EffectKind {
                 | ChangeResource { .. }
                 | SpawnIfHasMore { .. }
                 | AttractGaze { .. }
+                | Align { .. }
                 | AddHealthPoints { .. }
                 | AddHealthPointsToMax { .. }
                 | SubtractHealthPoints { .. }
@@ -401,6 +408,7 @@ pub(crate) fn compile_effect(
         },
         "attractGaze" => EffectKind::AttractGaze { align: bool_or("align", false)? },
         "killIfFrontal" => EffectKind::KillIfFrontal,
+        "align" => EffectKind::Align { orient: bool_or("orient", true)? },
         "spawnBehind" => EffectKind::SpawnBehind { itype: need_type("stype")? },
         "spawnAbove" | "spawnBelow" | "spawnLeft" | "spawnRight" => {
             let (dx, dy) = match name {

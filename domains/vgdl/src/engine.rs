@@ -482,7 +482,7 @@ fn update_sprite(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore) {
     let Some(class) = class_of(def, &st.sprites[i as usize]) else { return };
     use SpriteClass::*;
     match class {
-        Immovable | Passive | Door | Resource | Missile | Portal => base_update(def, st, i),
+        Immovable | Passive | Door | Resource | ResourcePack | Conveyor | Missile | Portal => base_update(def, st, i),
         Flicker | OrientedFlicker => {
             base_update(def, st, i);
             let limit = props(def, &st.sprites[i as usize]).limit;
@@ -535,7 +535,7 @@ fn update_sprite(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore) {
             spawn_point_update(def, st, i, rng);
         }
         MovingAvatar | OrientedAvatar | HorizontalAvatar | VerticalAvatar | NullAvatar | ShootAvatar | FlakAvatar
-        | MissileAvatar | OngoingAvatar => {}
+        | MissileAvatar | OngoingAvatar | OngoingShootAvatar | ShootOnlyAvatar => {}
     }
 }
 
@@ -566,26 +566,84 @@ fn modify_resource(def: &GameDef, s: &mut Sprite, res: u16, delta: i32) {
     s.res[slot as usize] = next;
 }
 
+/// ShootAvatar's `hasAmmo(k)`: weapon `k` needs the (single) ammo resource only when it is weapon 0.
+fn has_ammo(def: &GameDef, me: &Sprite, k: usize) -> bool {
+    match props(def, me).ammo {
+        Some(a) if k == 0 => {
+            let slot = def.resource_slot_of[a as usize];
+            me.res.get(slot as usize).is_some_and(|&v| v != i32::MIN && v > 0)
+        }
+        _ => true,
+    }
+}
+
+/// ShootAvatar's `shoot(k)`: weapon `k`'s type one cell ahead, facing the avatar's way.
+fn shoot(def: &GameDef, st: &mut State, i: u32, k: usize) {
+    let me = st.sprites[i as usize];
+    let p = props(def, &me);
+    let Some(&t) = p.shoot_types.get(k) else { return };
+    let d = me.ori.normalised();
+    let x = me.x as f64 + d.x * me.lw as f64;
+    let y = me.y as f64 + d.y * me.lh as f64;
+    if let Some(n) = add_sprite(def, st, t, x, y, false) {
+        let ns = &mut st.sprites[n as usize];
+        if props(def, ns).is_oriented {
+            ns.ori = d;
+        }
+        ns.set(Sprite::FROM_AVATAR, true);
+        if let Some(a) = p.ammo
+            && k == 0
+        {
+            let slot = def.resource_slot_of[a as usize] as usize;
+            let av = &mut st.sprites[i as usize];
+            if av.res[slot] != i32::MIN {
+                av.res[slot] -= 1;
+            }
+        }
+    }
+}
+
 fn update_avatar(def: &GameDef, st: &mut State, i: u32, action: u32) {
     let Some(class) = class_of(def, &st.sprites[i as usize]) else { return };
+    use SpriteClass::*;
     let dir = action_dir(action);
     let s = &mut st.sprites[i as usize];
-    if class == SpriteClass::MissileAvatar {
-        // It asks for an action (logged) but only flies on.
-        update_passive(def, s);
-        return;
-    }
-    if class == SpriteClass::OngoingAvatar {
-        // An action only turns it; it always moves on along its orientation.
-        if !dir.is_none() && props(def, s).is_oriented {
-            s.ori = dir;
+    match class {
+        MissileAvatar => {
+            // It asks for an action (logged) but only flies on.
+            update_passive(def, s);
+            return;
         }
-        update_passive(def, s);
-        return;
+        OngoingAvatar | OngoingShootAvatar => {
+            // An action only turns it; it always moves on along its orientation.
+            if !dir.is_none() && props(def, s).is_oriented {
+                s.ori = dir;
+            }
+            update_passive(def, s);
+            if class == OngoingShootAvatar && dir.is_none() && action == actions::USE {
+                let me = *s;
+                if let Some(k) = (0..props(def, &me).shoot_types.len()).find(|&k| has_ammo(def, &me, k)) {
+                    shoot(def, st, i, k);
+                }
+            }
+            return;
+        }
+        ShootOnlyAvatar => {
+            // No movement; the action's index in [LEFT, UP, RIGHT, DOWN, USE] picks the weapon.
+            let k = class.avatar_actions().iter().position(|&a| a == action);
+            let me = *s;
+            if let Some(k) = k
+                && k < props(def, &me).shoot_types.len()
+                && has_ammo(def, &me, k)
+            {
+                shoot(def, st, i, k);
+            }
+            return;
+        }
+        _ => {}
     }
     let speed = props(def, s).speed;
     let mv = active_movement(def, s, dir, speed);
-    use SpriteClass::*;
     if matches!(class, OrientedAvatar | ShootAvatar) && mv == Movement::Move {
         s.ori = s.last_direction().normalised();
     }
@@ -596,37 +654,8 @@ fn update_avatar(def: &GameDef, st: &mut State, i: u32, action: u32) {
     let p = props(def, &me);
     match class {
         ShootAvatar => {
-            for (k, &t) in p.shoot_types.iter().enumerate() {
-                let has_ammo = match p.ammo {
-                    Some(a) if k == 0 => {
-                        let slot = def.resource_slot_of[a as usize];
-                        me.res.get(slot as usize).is_some_and(|&v| v != i32::MIN && v > 0)
-                    }
-                    _ => true,
-                };
-                if !has_ammo {
-                    continue;
-                }
-                let d = me.ori.normalised();
-                let x = me.x as f64 + d.x * me.lw as f64;
-                let y = me.y as f64 + d.y * me.lh as f64;
-                if let Some(n) = add_sprite(def, st, t, x, y, false) {
-                    let ns = &mut st.sprites[n as usize];
-                    if props(def, ns).is_oriented {
-                        ns.ori = d;
-                    }
-                    ns.set(Sprite::FROM_AVATAR, true);
-                    if let Some(a) = p.ammo
-                        && k == 0
-                    {
-                        let slot = def.resource_slot_of[a as usize] as usize;
-                        let av = &mut st.sprites[i as usize];
-                        if av.res[slot] != i32::MIN {
-                            av.res[slot] -= 1;
-                        }
-                    }
-                }
-                break;
+            if let Some(k) = (0..p.shoot_types.len()).find(|&k| has_ammo(def, &me, k)) {
+                shoot(def, st, i, k);
             }
         }
         FlakAvatar => {
@@ -1240,6 +1269,15 @@ fn execute(
         ShieldFrom { itype, effect } => {
             let t = sprite(def, st, s1).ty;
             st.shields.push((t, *itype, *effect));
+        }
+        Align { orient } => {
+            let b = sprite(def, st, s2);
+            let s = sprite_mut(st, s1);
+            if *orient {
+                s.ori = b.ori;
+            }
+            s.x = b.x;
+            s.y = b.y;
         }
         KillIfFromAbove => {
             let (a, b) = (sprite(def, st, s1), sprite(def, st, s2));
