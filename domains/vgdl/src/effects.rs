@@ -1,6 +1,6 @@
 //! Interaction effects: which ones exist, their parameters and GVGAI defaults (`ontology/effects/...`).
 //!
-//! The engine runs them in [`crate::engine`]; this file only compiles an InteractionSet line into an [`EffectDef`].
+//! The engine (`engine.rs`) runs them; this file only compiles an InteractionSet line into an [`EffectDef`].
 
 use crate::ast::{Interaction, Param, Pos};
 use crate::error::VgdlError;

@@ -13,6 +13,27 @@
 //! The crate does no file IO and never panics on bad input: every problem in a game or level is a
 //! [`VgdlError`] located at `file:line:col`.
 //!
+//! # What is supported
+//!
+//! Grid physics only (all 110 GVGAI grid games use it), one player, `BasicGame`.
+//! * Sprite classes ([`SpriteClass`]): Immovable, Passive, Door, Resource, ResourcePack, Conveyor, Flicker,
+//!   OrientedFlicker, Spreader, Missile, RandomMissile, RandomNPC, Chaser, Fleeing, SpawnPoint, Bomber,
+//!   RandomBomber, Portal, MovingAvatar, OrientedAvatar, HorizontalAvatar, VerticalAvatar, NullAvatar,
+//!   ShootAvatar, ShootOnlyAvatar, FlakAvatar, MissileAvatar, OngoingAvatar, OngoingShootAvatar.
+//! * Effects ([`effects::EFFECTS`]): killSprite, killBoth, killAll, stepBack (incl. pixelPerfect), transformTo,
+//!   transformToAll, turnAround, reverseDirection, flipDirection, wrapAround, undoAll, bounceForward,
+//!   changeResource, collectResource, killIfOtherHasMore, killIfHasMore, killIfHasLess, spawnIfHasMore,
+//!   spawnIfHasLess, addHealthPoints, addHealthPointsToMax, subtractHealthPoints, teleportToExit, cloneSprite,
+//!   spawn, spawnBehind, spawnAbove/Below/Left/Right, attractGaze, align, killIfFrontal, killIfNotFrontal,
+//!   killIfFromAbove, shieldFrom; any of them as a TIME effect (`timer`, `repeating`, `nextExecution`) or with EOS.
+//! * Terminations: SpriteCounter, SpriteCounterMore, MultiSpriteCounter, Timeout.
+//!
+//! Anything else (a class, effect, termination or parameter name the engine does not know) is a load error
+//! that names it and lists what is supported. GVGAI itself only logs unknown parameters; Rhea refuses them so
+//! that a misspelling never silently does nothing. Parameters that matter only for drawing (`img`, `color`,
+//! `shrinkfactor`, `autotiling`, `frameRate`, `hidden`, `invisible`, ...) are accepted.
+//! An unmapped character in a level is also an error (GVGAI logs a warning and places nothing).
+//!
 //! ```
 //! use rhea_core::Game;
 //! use rhea_vgdl::{JavaRandom, VgdlGame};
