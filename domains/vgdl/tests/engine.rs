@@ -329,6 +329,38 @@ fn shield_from_blocks_an_effect_for_the_tick() {
     assert!(plain.is_over(&p[1]));
 }
 
+#[test]
+fn shoot_only_avatar_fires_the_weapon_of_the_action() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    avatar > ShootOnlyAvatar stype=arrow,bolt\n    arrow > Immovable\n    bolt > Immovable\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "A   \n",
+    );
+    assert_eq!(g.legal_actions(g.initial()), [actions::LEFT, actions::UP, actions::RIGHT, actions::DOWN, actions::USE]);
+    // LEFT is weapon 0, UP weapon 1; the avatar never moves and faces right.
+    let states = play(&g, &[actions::LEFT, actions::UP, actions::RIGHT], 3, 1);
+    assert_eq!(g.avatar_position(&states[3]), Some((0, 0)));
+    assert_eq!((count(&g, &states[3], "arrow"), count(&g, &states[3], "bolt")), (1, 1));
+}
+
+#[test]
+fn align_snaps_onto_the_second_sprite() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    raft > Missile orientation=LEFT speed=0.5\n    log > Missile orientation=LEFT speed=0.3\n  InteractionSet\n    log raft > align\n  LevelMapping\n    r > raft\n    l > log\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "A    lr  \n",
+    );
+    let states = play(&g, &[], 3, 1);
+    // Tick 1: the raft moves 5 px and the log 3 px, they overlap, and the log jumps onto the raft.
+    assert_eq!(xs_of(&g, &states[2], "log"), xs_of(&g, &states[2], "raft"));
+}
+
+#[test]
+fn kill_if_frontal_needs_a_head_on_meeting() {
+    let text = "BasicGame square_size=10\n  SpriteSet\n    east > Missile orientation=RIGHT\n    west > Missile orientation=LEFT\n  InteractionSet\n    east west > killIfFrontal\n  LevelMapping\n    e > east\n    w > west\n  TerminationSet\n    Timeout limit=100 win=False\n";
+    let g = game(text, "A e w  \n");
+    let states = play(&g, &[], 3, 1);
+    assert_eq!(count(&g, &states[3], "east"), 0, "they met head-on");
+}
+
 mod simple_state {
     use rhea_core::{Evaluator, Search};
     use rhea_vgdl::SimpleState;
