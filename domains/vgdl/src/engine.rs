@@ -851,6 +851,43 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
                 for &sub in subs_a {
                     group_into(def, st, sub, &mut first);
                 }
+                let undo = matches!(def.effects[e].kind, EffectKind::UndoAll { .. });
+                let first_dynamic_only = subs_a.iter().all(|&t| st.static_live[t as usize] == 0);
+                let disjoint = !subs_a.iter().any(|&t| group_len(st, t) > 0 && subs_b.contains(&t));
+                if first.len() >= SWEEP_MIN && first_dynamic_only && !any_static && !undo && disjoint {
+                    // Many moving first sprites, a moving second list of other types: an effect moves only
+                    // its own first sprite, so only first sprites that some second sprite overlaps now can
+                    // collide. Find them with an x-sorted sweep and keep them in group order.
+                    sweep.clear();
+                    let mut w1 = 0;
+                    for (pos, &r) in first.iter().enumerate() {
+                        let (x, _, w, _) = rect(def, st, r);
+                        w1 = w1.max(w);
+                        sweep.push((x, pos as u32));
+                    }
+                    sweep.sort_unstable();
+                    cand.clear();
+                    for (rank, &sub) in subs_b.iter().enumerate() {
+                        for kk in 0..lens[rank] as usize {
+                            let r2 = rect(def, st, st.type_nth(sub, kk));
+                            let lo = sweep.partition_point(|e| e.0 <= r2.0 - w1);
+                            for &(x, pos) in &sweep[lo..] {
+                                if x >= r2.0 + r2.2 {
+                                    break;
+                                }
+                                if rects_intersect(rect(def, st, first[pos as usize]), r2) {
+                                    cand.push(pos);
+                                }
+                            }
+                        }
+                    }
+                    cand.sort_unstable();
+                    cand.dedup();
+                    near.clear();
+                    near.extend(cand.iter().map(|&pos| (0, first[pos as usize])));
+                    first.clear();
+                    first.extend(near.iter().map(|&(_, r)| r));
+                }
             }
             if first.is_empty() {
                 continue;
