@@ -261,6 +261,31 @@ mod tests {
     }
 
     #[test]
+    fn exact_counts_match_brute_force_enumeration() {
+        // Every way to pick which n1 of the ranks 0..n1+n2 belong to x, counting U for each.
+        for (n1, n2) in [(1, 1), (2, 3), (3, 4), (4, 2), (5, 5)] {
+            let n = n1 + n2;
+            let mut want = vec![0.0; n1 * n2 + 1];
+            for mask in 0u32..(1 << n) {
+                if mask.count_ones() as usize != n1 {
+                    continue;
+                }
+                // U = pairs (x, y) with x ranked above y.
+                let mut u = 0;
+                for i in 0..n {
+                    for j in 0..n {
+                        if mask & (1 << i) != 0 && mask & (1 << j) == 0 && i > j {
+                            u += 1;
+                        }
+                    }
+                }
+                want[u] += 1.0;
+            }
+            assert_eq!(exact_counts(n1, n2), want, "sizes {n1}, {n2}");
+        }
+    }
+
+    #[test]
     fn degenerate_inputs() {
         let same = [1.0, 1.0, 1.0];
         let r = mann_whitney(&same, &same, Method::Auto).unwrap();
