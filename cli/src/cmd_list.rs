@@ -14,10 +14,8 @@ pub struct ListArgs {
 /// Prints the registry.
 pub fn run(args: &ListArgs) -> Result<()> {
     let kinds = [PluginKind::Agent, PluginKind::Seeder, PluginKind::Operator, PluginKind::Evaluator];
-    if let Some(k) = &args.kind {
-        if !kinds.iter().any(|x| x.noun() == k) {
-            anyhow::bail!("unknown kind `{k}`; kinds: agent, seeder, operator, evaluator");
-        }
+    if let Some(k) = args.kind.as_deref().filter(|k| !kinds.iter().any(|x| x.noun() == *k)) {
+        anyhow::bail!("unknown kind `{k}`; kinds: agent, seeder, operator, evaluator");
     }
     let all = registry::descriptors();
     for kind in kinds {
