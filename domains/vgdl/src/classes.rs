@@ -61,6 +61,8 @@ pub enum SpriteClass {
     ResourcePack,
     /// A static, oriented scenery sprite.
     Conveyor,
+    /// A Bomber that picks its spawn type at random from `stypeMissile` on every update.
+    BomberRandomMissile,
 }
 
 /// Parameters every sprite accepts. Drawing-only keys are accepted and ignored by the engine.
@@ -128,6 +130,7 @@ impl SpriteClass {
         ("ShootOnlyAvatar", SpriteClass::ShootOnlyAvatar),
         ("ResourcePack", SpriteClass::ResourcePack),
         ("Conveyor", SpriteClass::Conveyor),
+        ("BomberRandomMissile", SpriteClass::BomberRandomMissile),
     ];
 
     /// The class called `name` in VGDL.
@@ -153,6 +156,7 @@ impl SpriteClass {
             RandomNPC => &["cons"],
             Chaser | Fleeing => &["cons", "stype", "fleeing", "maxDistance"],
             SpawnPoint | Bomber | RandomBomber => &["prob", "total", "stype", "spawnorientation"],
+            BomberRandomMissile => &["prob", "total", "stype", "spawnorientation", "stypeMissile"],
             Portal => &["stype"],
             ShootAvatar | OngoingShootAvatar | ShootOnlyAvatar => &["stype", "ammo"],
             FlakAvatar => &["stype", "ammo", "minAmmo", "ammoCost"],
@@ -187,7 +191,7 @@ impl SpriteClass {
             Resource | ResourcePack => Some([255, 255, 0]),
             Conveyor => Some([0, 0, 200]),
             SpawnPoint => Some([0, 0, 0]),
-            Bomber | RandomBomber => Some([250, 160, 0]),
+            Bomber | RandomBomber | BomberRandomMissile => Some([250, 160, 0]),
             Portal => Some([0, 0, 200]),
             MovingAvatar | OrientedAvatar | HorizontalAvatar | VerticalAvatar | ShootAvatar | MissileAvatar
             | OngoingAvatar | OngoingShootAvatar | ShootOnlyAvatar => Some([250, 250, 250]),

@@ -756,6 +756,7 @@ fn build_type(
         | SpriteClass::OngoingShootAvatar
         | SpriteClass::ShootOnlyAvatar
         | SpriteClass::Bomber
+        | SpriteClass::BomberRandomMissile
         | SpriteClass::RandomBomber => Dir::RIGHT,
         // GVGAI's DNIL: "no direction chosen yet".
         SpriteClass::RandomMissile => Dir { x: -1.0, y: -1.0 },
@@ -808,6 +809,12 @@ fn build_type(
             }
             "stype" => stype = Some(p),
             "ammo" => ammo = Some(p),
+            "stypeMissile" => {
+                for t in p.value.split(',') {
+                    let id = lookup(t).ok_or_else(|| vr.err(p, format!("unknown sprite `{t}` in stypeMissile")))?;
+                    props.shoot_types.push(id);
+                }
+            }
             "prob" | "spreadprob" => props.prob = vr.real(p)?,
             "total" => props.total = vr.int(p)?,
             "spawnorientation" => props.spawn_orientation = vr.dir(p)?,
@@ -865,15 +872,25 @@ fn build_type(
             };
             props.itype = Some(lookup(&p.value).ok_or_else(|| unknown(p, &p.value))?);
         }
-        SpriteClass::SpawnPoint | SpriteClass::Bomber | SpriteClass::RandomBomber | SpriteClass::Spreader => {
+        SpriteClass::SpawnPoint
+        | SpriteClass::Bomber
+        | SpriteClass::RandomBomber
+        | SpriteClass::BomberRandomMissile
+        | SpriteClass::Spreader => {
             if let Some(p) = stype {
                 props.itype = Some(lookup(&p.value).ok_or_else(|| unknown(p, &p.value))?);
             }
         }
         _ => {}
     }
+    if class == SpriteClass::BomberRandomMissile && props.shoot_types.is_empty() && is_leaf {
+        return Err(located(file, pos, format!("BomberRandomMissile `{name}` needs stypeMissile")));
+    }
     match class {
-        SpriteClass::SpawnPoint | SpriteClass::Bomber | SpriteClass::RandomBomber => {
+        SpriteClass::SpawnPoint
+        | SpriteClass::Bomber
+        | SpriteClass::RandomBomber
+        | SpriteClass::BomberRandomMissile => {
             props.is_stochastic_spawn = props.prob > 0.0 && props.prob < 1.0;
         }
         _ => {}
@@ -1008,7 +1025,7 @@ fn default_props(class: SpriteClass) -> Props {
             p.cooldown = 1;
             p.is_static = true;
         }
-        Bomber => {
+        Bomber | BomberRandomMissile => {
             p.cooldown = 1;
             p.is_oriented = true;
             p.is_npc = true;

@@ -158,6 +158,33 @@ pub enum EffectKind {
         /// Also copy the orientation.
         orient: bool,
     },
+    /// Transforms the first sprite into `itype` when the count of `count_type` is in `[geq, leq]`,
+    /// else into `else_type` if given.
+    TransformIfCount {
+        /// The new type when the count is in range.
+        itype: u16,
+        /// The counted type (with subtypes, disabled sprites included, as GVGAI's `getNumSprites`).
+        count_type: u16,
+        /// The new type otherwise.
+        else_type: Option<u16>,
+        /// Lower bound.
+        geq: i32,
+        /// Upper bound.
+        leq: i32,
+        /// Also kill the second sprite.
+        kill_second: bool,
+        /// Always copy the orientation.
+        force_orientation: bool,
+    },
+    /// Transforms the first sprite into a random other member of `itype`'s subtype list.
+    TransformToRandomChild {
+        /// The parent type.
+        itype: u16,
+        /// Also kill the second sprite.
+        kill_second: bool,
+        /// Always copy the orientation.
+        force_orientation: bool,
+    },
     /// Adds hit points while they stay below the limit.
     AddHealthPoints {
         /// Points added.
@@ -241,6 +268,8 @@ pub const EFFECTS: &[(&str, &[&str])] = &[
     ("spawnRight", &["stype", "stepBack"]),
     ("shieldFrom", &["stype", "ftype"]),
     ("align", &["orient"]),
+    ("transformIfCount", &["stype", "stypeCount", "estype", "geq", "leq", "killSecond", "forceOrientation"]),
+    ("transformToRandomChild", &["stype", "killSecond", "forceOrientation"]),
     ("killIfNotFrontal", &[]),
     ("killIfFromAbove", &[]),
     ("addHealthPoints", &["value", "killSecond"]),
@@ -290,6 +319,9 @@ impl EffectKind {
             | EffectKind::SpawnBehind { itype }
             | EffectKind::SpawnNextTo { itype, .. } => vec![*itype],
             EffectKind::TransformToAll { itype_to, .. } => vec![*itype_to],
+            EffectKind::TransformIfCount { itype, else_type, .. } => {
+                std::iter::once(*itype).chain(*else_type).collect()
+            }
             _ => Vec::new(),
         }
     }
@@ -409,6 +441,23 @@ pub(crate) fn compile_effect(
         "attractGaze" => EffectKind::AttractGaze { align: bool_or("align", false)? },
         "killIfFrontal" => EffectKind::KillIfFrontal,
         "align" => EffectKind::Align { orient: bool_or("orient", true)? },
+        "transformIfCount" => EffectKind::TransformIfCount {
+            itype: need_type("stype")?,
+            count_type: need_type("stypeCount")?,
+            else_type: match get("estype") {
+                Some(_) => Some(need_type("estype")?),
+                None => None,
+            },
+            geq: int_or("geq", 0)?,
+            leq: int_or("leq", crate::def::MAX_SPRITES)?,
+            kill_second: bool_or("killSecond", false)?,
+            force_orientation: bool_or("forceOrientation", false)?,
+        },
+        "transformToRandomChild" => EffectKind::TransformToRandomChild {
+            itype: need_type("stype")?,
+            kill_second: bool_or("killSecond", false)?,
+            force_orientation: bool_or("forceOrientation", false)?,
+        },
         "spawnBehind" => EffectKind::SpawnBehind { itype: need_type("stype")? },
         "spawnAbove" | "spawnBelow" | "spawnLeft" | "spawnRight" => {
             let (dx, dy) = match name {

@@ -447,7 +447,7 @@ fn chaser_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore) {
     st.scratch_dirs = dirs;
 }
 
-fn spawn_point_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore) {
+fn spawn_point_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore, itype: Option<u16>) {
     let tick = st.tick;
     {
         let s = &mut st.sprites[i as usize];
@@ -460,7 +460,7 @@ fn spawn_point_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCo
     let p = props(def, &s);
     if (s.start + tick) % p.cooldown == 0
         && (roll as f64) < p.prob
-        && let Some(t) = p.itype
+        && let Some(t) = itype
         && let Some(n) = add_sprite(def, st, t, s.x as f64, s.y as f64, false)
     {
         st.sprites[i as usize].counter += 1;
@@ -526,13 +526,22 @@ fn update_sprite(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore) {
             }
             update_passive(def, s);
         }
-        SpawnPoint | Bomber => spawn_point_update(def, st, i, rng),
+        SpawnPoint | Bomber => {
+            let t = props(def, &st.sprites[i as usize]).itype;
+            spawn_point_update(def, st, i, rng, t);
+        }
+        BomberRandomMissile => {
+            let list = &props(def, &st.sprites[i as usize]).shoot_types;
+            let t = if list.is_empty() { None } else { Some(list[rng.java_next_int(list.len() as i32) as usize]) };
+            spawn_point_update(def, st, i, rng, t);
+        }
         RandomBomber => {
             let d = Dir::BASE[rng.java_next_int(4) as usize];
             let s = &mut st.sprites[i as usize];
             let speed = props(def, s).speed;
             active_movement(def, s, d, speed);
-            spawn_point_update(def, st, i, rng);
+            let t = props(def, &st.sprites[i as usize]).itype;
+            spawn_point_update(def, st, i, rng, t);
         }
         MovingAvatar | OrientedAvatar | HorizontalAvatar | VerticalAvatar | NullAvatar | ShootAvatar | FlakAvatar
         | MissileAvatar | OngoingAvatar | OngoingShootAvatar | ShootOnlyAvatar => {}
@@ -1307,6 +1316,28 @@ fn execute(
             let t = sprite(def, st, s1).ty;
             st.shields.push((t, *itype, *effect));
         }
+        TransformIfCount { itype, count_type, else_type, geq, leq, kill_second, force_orientation } => {
+            let n = num_sprites(def, st, *count_type) as i32;
+            let a = sprite(def, st, s1);
+            let target = if n <= *leq && n >= *geq { Some(*itype) } else { *else_type };
+            let Some(t) = target else { return false };
+            let new = add_sprite(def, st, t, a.x as f64, a.y as f64, true);
+            transform_into(def, st, new, s1, s2, *kill_second, *force_orientation);
+            // GVGAI scores only the in-range transform.
+            return n <= *leq && n >= *geq;
+        }
+        TransformToRandomChild { itype, kill_second, force_orientation } => {
+            let subs = &def.types[*itype as usize].subtypes;
+            if subs.len() > 1 {
+                // GVGAI's list is every subtype entry but the type itself (its ancestors included).
+                let others = subs.iter().filter(|&&t| t != *itype).count();
+                let pick = rng.java_next_int(others as i32) as usize;
+                let t = subs.iter().copied().filter(|&t| t != *itype).nth(pick).unwrap_or(*itype);
+                let a = sprite(def, st, s1);
+                let new = add_sprite(def, st, t, a.x as f64, a.y as f64, false);
+                transform_into(def, st, new, s1, s2, *kill_second, *force_orientation);
+            }
+        }
         Align { orient } => {
             let b = sprite(def, st, s2);
             let s = sprite_mut(st, s1);
@@ -1392,6 +1423,7 @@ fn execute(
                     SpriteClass::Portal
                         | SpriteClass::SpawnPoint
                         | SpriteClass::Bomber
+                        | SpriteClass::BomberRandomMissile
                         | SpriteClass::RandomBomber
                         | SpriteClass::Chaser
                         | SpriteClass::Fleeing

@@ -361,6 +361,34 @@ fn kill_if_frontal_needs_a_head_on_meeting() {
     assert_eq!(count(&g, &states[3], "east"), 0, "they met head-on");
 }
 
+#[test]
+fn transform_if_count_checks_the_count() {
+    let text = |geq: i32| {
+        format!(
+            "BasicGame square_size=10\n  SpriteSet\n    seed > Immovable\n    tree > Immovable\n    bush > Immovable\n    rock > Immovable\n  InteractionSet\n    seed avatar > transformIfCount stype=tree estype=bush stypeCount=rock geq={geq} scoreChange=4\n  LevelMapping\n    s > seed\n    r > rock\n  TerminationSet\n    Timeout limit=100 win=False\n"
+        )
+    };
+    // Two rocks: geq=2 grows a tree (and scores), geq=3 a bush (no score).
+    for (geq, grown, score) in [(2, "tree", 4.0), (3, "bush", 0.0)] {
+        let g = game(&text(geq), "As rr\n");
+        let states = play(&g, &[actions::RIGHT], 1, 1);
+        assert_eq!((count(&g, &states[1], grown), count(&g, &states[1], "seed"), states[1].score()), (1, 0, score));
+    }
+}
+
+#[test]
+fn bomber_random_missile_spawns_one_of_its_types() {
+    let g = game(
+        "BasicGame square_size=10\n  SpriteSet\n    ship > BomberRandomMissile stypeMissile=red,blue speed=0\n    red > Immovable\n    blue > Immovable\n  LevelMapping\n    s > ship\n  TerminationSet\n    Timeout limit=100 win=False\n",
+        "s   A\n",
+    );
+    let states = play(&g, &[], 20, 3);
+    let last = &states[20];
+    // singleton-free types, one spawn per tick, each of a random type.
+    assert_eq!(count(&g, last, "red") + count(&g, last, "blue"), 20);
+    assert!(count(&g, last, "red") > 0 && count(&g, last, "blue") > 0);
+}
+
 mod simple_state {
     use rhea_core::{Evaluator, Search};
     use rhea_vgdl::SimpleState;
