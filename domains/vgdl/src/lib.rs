@@ -17,15 +17,16 @@
 //!
 //! Grid physics only (all 110 GVGAI grid games use it), one player, `BasicGame`.
 //! * Sprite classes ([`SpriteClass`]): Immovable, Passive, Door, Resource, ResourcePack, Conveyor, Flicker,
-//!   OrientedFlicker, Spreader, Missile, RandomMissile, RandomNPC, Chaser, Fleeing, SpawnPoint, Bomber,
-//!   RandomBomber, BomberRandomMissile, Portal, MovingAvatar, OrientedAvatar, HorizontalAvatar, VerticalAvatar, NullAvatar,
+//!   OrientedFlicker, Spreader, Missile, RandomMissile, RandomNPC, Chaser, Fleeing, SpawnPoint, Bomber, RandomBomber,
+//!   BomberRandomMissile, Portal, MovingAvatar, OrientedAvatar, HorizontalAvatar, VerticalAvatar, NullAvatar,
 //!   ShootAvatar, ShootOnlyAvatar, FlakAvatar, MissileAvatar, OngoingAvatar, OngoingShootAvatar.
 //! * Effects ([`effects::EFFECTS`]): killSprite, killBoth, killAll, stepBack (incl. pixelPerfect), transformTo,
 //!   transformToAll, turnAround, reverseDirection, flipDirection, wrapAround, undoAll, bounceForward,
-//!   transformIfCount, transformToRandomChild, changeResource, collectResource, killIfOtherHasMore, killIfHasMore, killIfHasLess, spawnIfHasMore,
-//!   spawnIfHasLess, addHealthPoints, addHealthPointsToMax, subtractHealthPoints, teleportToExit, cloneSprite,
-//!   spawn, spawnBehind, spawnAbove/Below/Left/Right, attractGaze, align, killIfFrontal, killIfNotFrontal,
-//!   killIfFromAbove, shieldFrom; any of them as a TIME effect (`timer`, `repeating`, `nextExecution`) or with EOS.
+//!   transformIfCount, transformToRandomChild, changeResource, collectResource, killIfOtherHasMore, killIfHasMore,
+//!   killIfHasLess, spawnIfHasMore, spawnIfHasLess, addHealthPoints, addHealthPointsToMax, subtractHealthPoints,
+//!   teleportToExit, cloneSprite, spawn, spawnBehind, spawnAbove/Below/Left/Right, attractGaze, align, killIfFrontal,
+//!   killIfNotFrontal, killIfFromAbove, shieldFrom; any of them as a TIME effect (`timer`, `repeating`,
+//!   `nextExecution`) or with EOS.
 //! * Terminations: SpriteCounter, SpriteCounterMore, MultiSpriteCounter, Timeout.
 //!
 //! Anything else (a class, effect, termination or parameter name the engine does not know) is a load error
