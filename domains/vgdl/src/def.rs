@@ -202,8 +202,11 @@ pub struct GameDef {
     pub static_off: Vec<u32>,
     /// Static sprites by type and level cell (row-major), indices into `statics`.
     pub static_cells: Vec<u32>,
-    /// Offsets into `static_cells`: type `t`, cell `c` spans `cell_off[t*(cells+1)+c]..cell_off[t*(cells+1)+c+1]`.
+    /// Offsets into `static_cells`: for `k = static_slot[t]`, cell `c` of type `t` spans
+    /// `cell_off[k*(cells+1)+c]..cell_off[k*(cells+1)+c+1]`.
     pub cell_off: Vec<u32>,
+    /// Each type's slot in `cell_off` (`u16::MAX`: the type has no static sprites).
+    pub static_slot: Vec<u16>,
 }
 
 /// A level sprite of an inert type: where it is and which GVGAI sprite id it has.
@@ -577,7 +580,8 @@ impl GameDef {
             statics: Vec::new(),
             static_off: vec![0; ntypes + 1],
             static_cells: Vec::new(),
-            cell_off: vec![0; w * h + 1],
+            cell_off: Vec::new(),
+            static_slot: vec![u16::MAX; ntypes],
         };
         def.finish_templates();
         def.mark_inert();

@@ -100,10 +100,22 @@ pub(crate) fn split_statics(def: &mut GameDef, st: &mut State) {
     };
     // Per type, a CSR list of its statics per cell: offsets at `t * (cells + 1) + c`.
     let ncells = gw * gh;
-    let mut offs = vec![0u32; ntypes * (ncells + 1)];
+    // Only types that have static sprites get a slot, so big levels with many types stay small.
+    let mut slot_of = vec![u16::MAX; ntypes];
+    let mut nslots = 0usize;
+    for t in 0..ntypes {
+        if def.static_off[t + 1] > def.static_off[t] {
+            slot_of[t] = nslots as u16;
+            nslots += 1;
+        }
+    }
+    let mut offs = vec![0u32; nslots * (ncells + 1)];
     let mut items = vec![0u32; 0];
     for t in 0..ntypes {
-        let base = t * (ncells + 1);
+        if slot_of[t] == u16::MAX {
+            continue;
+        }
+        let base = slot_of[t] as usize * (ncells + 1);
         let range = def.static_off[t] as usize..def.static_off[t + 1] as usize;
         let start = items.len() as u32;
         let mut counts = vec![0u32; ncells + 1];
@@ -127,6 +139,7 @@ pub(crate) fn split_statics(def: &mut GameDef, st: &mut State) {
             offs[base + c] = start + counts[c];
         }
     }
+    def.static_slot = slot_of;
     def.cell_off = offs;
     def.static_cells = items;
     let words = statics.len().div_ceil(64);
@@ -165,7 +178,7 @@ fn is_avatar_sprite(def: &GameDef, s: &Sprite) -> bool {
 pub(crate) fn sprite(def: &GameDef, st: &State, r: u32) -> Sprite {
     if r & STATIC != 0 {
         let k = (r & !STATIC) as usize;
-        let ss = &def.statics[k];
+        let Some(ss) = def.statics.get(k) else { return Sprite::default() };
         let mut s = def.types[ss.ty as usize].template;
         s.x = ss.x;
         s.y = ss.y;
@@ -177,7 +190,7 @@ pub(crate) fn sprite(def: &GameDef, st: &State, r: u32) -> Sprite {
         }
         s
     } else {
-        st.sprites[r as usize]
+        st.sprites.get(r as usize).copied().unwrap_or_default()
     }
 }
 
@@ -185,7 +198,7 @@ pub(crate) fn sprite(def: &GameDef, st: &State, r: u32) -> Sprite {
 /// static when no effect modifies them); a write aimed at one lands in a dummy.
 #[inline]
 fn sprite_mut(st: &mut State, r: u32) -> &mut Sprite {
-    if r & STATIC != 0 {
+    if r & STATIC != 0 || r as usize >= st.sprites.len() {
         st.dummy = Sprite::default();
         &mut st.dummy
     } else {
@@ -197,11 +210,15 @@ fn sprite_mut(st: &mut State, r: u32) -> &mut Sprite {
 #[inline]
 fn rect(def: &GameDef, st: &State, r: u32) -> (i32, i32, i32, i32) {
     if r & STATIC != 0 {
-        let ss = &def.statics[(r & !STATIC) as usize];
-        (ss.x, ss.y, def.block_size, def.block_size)
+        match def.statics.get((r & !STATIC) as usize) {
+            Some(ss) => (ss.x, ss.y, def.block_size, def.block_size),
+            None => (0, 0, 0, 0),
+        }
     } else {
-        let s = &st.sprites[r as usize];
-        (s.x, s.y, s.w, s.h)
+        match st.sprites.get(r as usize) {
+            Some(s) => (s.x, s.y, s.w, s.h),
+            None => (0, 0, 0, 0),
+        }
     }
 }
 
@@ -213,9 +230,10 @@ fn rects_intersect(a: (i32, i32, i32, i32), b: (i32, i32, i32, i32)) -> bool {
 #[inline]
 fn is_killed(st: &State, r: u32) -> bool {
     if r & STATIC != 0 {
-        st.static_is_killed((r & !STATIC) as usize)
+        let k = (r & !STATIC) as usize;
+        k < st.static_killed.len() * 64 && st.static_is_killed(k)
     } else {
-        st.sprites[r as usize].has(Sprite::KILLED)
+        st.sprites.get(r as usize).is_some_and(|s| s.has(Sprite::KILLED))
     }
 }
 
@@ -288,8 +306,14 @@ pub(crate) fn add_sprite(def: &GameDef, st: &mut State, ty: u16, x: f64, y: f64,
 
 /// GVGAI `killSprite`: an avatar not killed by a transform is only disabled.
 fn kill(def: &GameDef, st: &mut State, i: u32, transformed: bool) {
+    if i == NONE {
+        return;
+    }
     if i & STATIC != 0 {
         let k = (i & !STATIC) as usize;
+        if k >= def.statics.len() {
+            return;
+        }
         st.static_killed[k >> 6] |= 1 << (k & 63);
         st.any_killed = true;
         return;
@@ -992,7 +1016,11 @@ fn event_handling(def: &GameDef, st: &mut State, rng: &mut dyn RngCore) {
 /// Type `t`'s static sprites in cell `c`.
 #[inline]
 fn cell_items(def: &GameDef, t: u16, c: usize) -> &[u32] {
-    let base = t as usize * (def.grid.0 * def.grid.1 + 1);
+    let slot = def.static_slot.get(t as usize).copied().unwrap_or(u16::MAX);
+    if slot == u16::MAX {
+        return &[];
+    }
+    let base = slot as usize * (def.grid.0 * def.grid.1 + 1);
     match (def.cell_off.get(base + c), def.cell_off.get(base + c + 1)) {
         (Some(&a), Some(&b)) => &def.static_cells[a as usize..b as usize],
         _ => &[],
@@ -1091,16 +1119,23 @@ fn execute(
     rng: &mut dyn RngCore,
 ) -> bool {
     use EffectKind::*;
-    let needs_two = matches!(kind, SpawnBehind { .. } | SpawnNextTo { .. })
-        || matches!(
-            kind,
-            KillBoth
-                | BounceForward
-                | ChangeResource { .. }
-                | CollectResource { .. }
-                | KillIfOtherHasMore { .. }
-                | TeleportToExit
-        );
+    let needs_two = matches!(
+        kind,
+        KillBoth
+            | BounceForward
+            | ChangeResource { .. }
+            | CollectResource { .. }
+            | KillIfOtherHasMore { .. }
+            | TeleportToExit
+            | SpawnBehind { .. }
+            | SpawnNextTo { .. }
+            | AttractGaze { .. }
+            | Align { .. }
+            | KillIfFrontal
+            | KillIfNotFrontal
+            | KillIfFromAbove
+            | TransformIfCount { .. }
+    );
     let uses_none = matches!(kind, KillAll { .. } | TransformToAll { .. } | UndoAll { .. });
     // GVGAI logs a warning and does nothing when a sprite is missing (EOS/TIME), still applying the score.
     if (s1 == NONE && !uses_none) || (needs_two && s2 == NONE) {

@@ -420,3 +420,33 @@ mod simple_state {
         assert_eq!(SimpleState::value(&g, g.initial()), -(20.0f64 * 20.0) * 10.0);
     }
 }
+
+/// Every supported effect, used as a pair, an EOS and a TIME effect on a small busy level, plays 200 ticks
+/// without a panic (EOS and TIME effects have no second sprite).
+#[test]
+fn every_effect_survives_pair_eos_and_time_use() {
+    let extra = |name: &str| -> &'static str {
+        match name {
+            "killAll" | "spawn" | "spawnBehind" | "spawnAbove" | "spawnBelow" | "spawnLeft" | "spawnRight" => {
+                "stype=rock"
+            }
+            "transformTo" | "transformToRandomChild" => "stype=rock",
+            "transformToAll" => "stype=rock stypeTo=pebble",
+            "transformIfCount" => "stype=rock stypeCount=pebble",
+            "changeResource" | "killIfOtherHasMore" | "killIfHasMore" | "killIfHasLess" => "resource=gem",
+            "spawnIfHasMore" | "spawnIfHasLess" => "resource=gem stype=rock",
+            "shieldFrom" => "stype=rock ftype=killSprite",
+            "subtractHealthPoints" => "stype=bug",
+            _ => "",
+        }
+    };
+    for (name, _) in rhea_vgdl::effects::EFFECTS {
+        let x = extra(name);
+        let text = format!(
+            "BasicGame square_size=10\n  SpriteSet\n    rock > Immovable\n    pebble > Immovable\n    gem > Resource\n    bug > RandomNPC\n    shot > Missile orientation=RIGHT\n    nest > SpawnPoint stype=shot cooldown=3\n  InteractionSet\n    bug rock > {name} {x}\n    shot EOS > {name} {x}\n    bug EOS > {name} {x}\n    bug TIME > {name} {x} timer=3 repeating=True\n    gem bug > collectResource\n    shot rock > killSprite\n  LevelMapping\n    r > rock\n    p > pebble\n    g > gem\n    b > bug\n    n > nest\n  TerminationSet\n    Timeout limit=5000 win=False\n"
+        );
+        let g = game(&text, "b r g p b n\nr b r b g r\nn g b r p b\n A         \n");
+        let states = play(&g, &[], 200, 7);
+        assert_eq!(states.len(), 201, "{name}");
+    }
+}
