@@ -103,19 +103,19 @@ pub(crate) fn split_statics(def: &mut GameDef, st: &mut State) {
     // Only types that have static sprites get a slot, so big levels with many types stay small.
     let mut slot_of = vec![u16::MAX; ntypes];
     let mut nslots = 0usize;
-    for t in 0..ntypes {
+    for (t, slot) in slot_of.iter_mut().enumerate() {
         if def.static_off[t + 1] > def.static_off[t] {
-            slot_of[t] = nslots as u16;
+            *slot = nslots as u16;
             nslots += 1;
         }
     }
     let mut offs = vec![0u32; nslots * (ncells + 1)];
     let mut items = vec![0u32; 0];
-    for t in 0..ntypes {
-        if slot_of[t] == u16::MAX {
+    for (t, &slot) in slot_of.iter().enumerate() {
+        if slot == u16::MAX {
             continue;
         }
-        let base = slot_of[t] as usize * (ncells + 1);
+        let base = slot as usize * (ncells + 1);
         let range = def.static_off[t] as usize..def.static_off[t + 1] as usize;
         let start = items.len() as u32;
         let mut counts = vec![0u32; ncells + 1];
