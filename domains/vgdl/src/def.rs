@@ -314,7 +314,21 @@ impl<'a> Registry<'a> {
 }
 
 fn located(file: &str, pos: Pos, msg: impl Into<String>) -> VgdlError {
-    VgdlError::new(file, pos.line, pos.column, msg)
+    // Every error names a real place: a position that was never set points at the file's start.
+    VgdlError::new(file, pos.line.max(1), pos.column.max(1), msg)
+}
+
+/// Where sprite type `name` is defined in the SpriteSet (the file's start for the built-in types).
+fn sprite_pos(ast: &GameAst, name: &str) -> Pos {
+    ast.all_sprites().into_iter().find(|n| n.name == name).map_or(Pos { line: 1, column: 1 }, |n| n.pos)
+}
+
+/// ` (defined at line L)` for a type written in the SpriteSet, or nothing for a built-in one.
+fn definition_hint(ast: &GameAst, name: &str) -> String {
+    match ast.all_sprites().into_iter().find(|n| n.name == name) {
+        Some(n) => format!(" (defined at line {} without a class)", n.pos.line),
+        None => String::new(),
+    }
 }
 
 fn supported_list(names: impl Iterator<Item = &'static str>) -> String {
@@ -509,10 +523,23 @@ impl GameDef {
                 if let Some((ids, mpos)) = mapping.get(&c) {
                     for &id in ids {
                         if types[id as usize].class.is_none() {
+                            let name = &types[id as usize].name;
+                            // The built-in `w`/`A` mappings have no line in the game file: point at the level.
+                            if mpos.line == 0 {
+                                return Err(VgdlError::new(
+                                    &level.file,
+                                    row + 1,
+                                    col + 1,
+                                    format!(
+                                        "`{c}` places sprite `{name}` (the default mapping), which has no class{}",
+                                        definition_hint(ast, name)
+                                    ),
+                                ));
+                            }
                             return Err(located(
                                 file,
                                 *mpos,
-                                format!("sprite `{}` has no class and cannot be placed", types[id as usize].name),
+                                format!("sprite `{name}` has no class and cannot be placed"),
                             ));
                         }
                         level_sprites.push((id, col as i32 * block_size, row as i32 * block_size));
@@ -531,7 +558,9 @@ impl GameDef {
         for ef in &effects {
             for t in ef.kind.created_types() {
                 if types[t as usize].class.is_none() {
-                    return Err(located(file, ef.pos, format!("sprite `{}` has no class", types[t as usize].name)));
+                    let name = &types[t as usize].name;
+                    let pos = if ef.pos.line == 0 { sprite_pos(ast, name) } else { ef.pos };
+                    return Err(located(file, pos, format!("sprite `{name}` has no class, so it cannot be created")));
                 }
             }
         }
@@ -542,10 +571,11 @@ impl GameDef {
                         || matches!(c, SpriteClass::SpawnPoint | SpriteClass::Bomber | SpriteClass::RandomBomber)
                 }) && types[*t as usize].class.is_none()
                 {
+                    let name = &types[*t as usize].name;
                     return Err(located(
                         file,
-                        Pos::default(),
-                        format!("sprite `{}` has no class", types[*t as usize].name),
+                        sprite_pos(ast, &td.name),
+                        format!("sprite `{}` creates `{name}`, which has no class", td.name),
                     ));
                 }
             }
