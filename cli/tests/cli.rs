@@ -66,3 +66,38 @@ fn unknown_games_and_agents_are_clear_errors() {
     let (ok, _, err) = rhea(&["play", "--agent", "no-such-agent", "--game", "gridwalk"]);
     assert!(!ok && err.contains("a-vanilla"), "{err}");
 }
+
+#[test]
+fn a_vanilla_on_aliens_level_0_makes_a_valid_gif() {
+    let dir = tempfile::tempdir().unwrap();
+    let gif_path = dir.path().join("aliens.gif");
+    let games = concat!(env!("CARGO_MANIFEST_DIR"), "/../domains/vgdl/games");
+    let (ok, out, err) = rhea(&[
+        "play",
+        "--agent",
+        "a-vanilla",
+        "--game",
+        "aliens",
+        "--level",
+        "0",
+        "--seed",
+        "1",
+        "--budget",
+        "100",
+        "--games-dir",
+        games,
+        "--gif",
+        gif_path.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    assert!(out.lines().last().unwrap_or_default().starts_with("result: "), "{out}");
+    let mut decoder = gif::DecodeOptions::new().read_info(std::fs::File::open(&gif_path).unwrap()).unwrap();
+    let mut frames = 0;
+    while decoder.read_next_frame().unwrap().is_some() {
+        frames += 1;
+    }
+    assert!(frames > 10, "only {frames} frames");
+    let ticks: usize =
+        out.lines().last().unwrap().split("ticks=").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+    assert_eq!(frames, ticks + 1, "one frame per tick plus the initial state");
+}
