@@ -91,8 +91,8 @@ fn random_game(rng: &mut ChaCha8Rng) -> (String, String) {
     }
     g += "    LevelMapping\n";
     let chars = ['a', 'b', 'c', 'd', 'e', 'f', 'g'];
-    for i in 0..n {
-        g += &format!("        {} > {}\n", chars[i], name(i));
+    for (i, c) in chars.iter().enumerate().take(n) {
+        g += &format!("        {c} > {}\n", name(i));
     }
     g += "    TerminationSet\n        SpriteCounter stype=avatar limit=0 win=False\n";
     g += &format!("        SpriteCounter stype={} limit=0 win=True\n", name(0));
