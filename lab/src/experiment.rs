@@ -27,6 +27,12 @@ use rhea_core::{AgentSpec, ConfigError};
 use serde::Deserialize;
 use toml::Spanned;
 
+/// The most runs one experiment may have: at about [`ROW_BYTES`] per row, 10 million runs are 3 GB of results.
+pub const MAX_RUNS: u64 = 10_000_000;
+
+/// A generous size of one result row on disk, for the limit's message.
+pub const ROW_BYTES: u64 = 300;
+
 /// A parsed experiment: the agent variants and the rest of the grid.
 #[derive(Clone, Debug)]
 pub struct Experiment {
@@ -180,6 +186,25 @@ impl Experiment {
             if g.contains('|') || g.trim().is_empty() {
                 return Err(at(raw.games.span().start, format!("game name `{g}` must be non-empty and without `|`")));
             }
+        }
+        // Refuse grids whose results could not reasonably fit a disk before expanding a single run.
+        let runs = variants.len() as u128
+            * raw.games.get_ref().len() as u128
+            * raw.levels.get_ref().len() as u128
+            * repetitions as u128;
+        if runs > MAX_RUNS as u128 {
+            return Err(at(
+                raw.repetitions.span().start,
+                format!(
+                    "the grid has {runs} runs ({} agent configurations x {} games x {} levels x {repetitions} \
+                     repetitions), more than the maximum {MAX_RUNS} (about {} GB of results); split it into \
+                     several experiments or shards",
+                    variants.len(),
+                    raw.games.get_ref().len(),
+                    raw.levels.get_ref().len(),
+                    MAX_RUNS as u64 * ROW_BYTES / 1_000_000_000
+                ),
+            ));
         }
         let name = raw.name.unwrap_or_else(|| {
             Path::new(file).file_stem().and_then(|s| s.to_str()).unwrap_or("experiment").to_string()

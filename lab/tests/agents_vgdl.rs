@@ -63,3 +63,17 @@ fn every_agent_config_plays_every_bundled_game_to_the_end() {
         .collect();
     assert!(failures.is_empty(), "episodes that did not end properly:\n{}", failures.join("\n"));
 }
+
+#[test]
+fn a_grid_too_large_for_the_disk_is_refused_before_it_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let agent = Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/agents/a-vanilla.toml");
+    let text = format!(
+        "seed = 1\nrepetitions = 1000000000000\ngames = [\"aliens\", \"chase\"]\nlevels = [0, 1]\n\
+         [[agents]]\nconfig = \"{}\"\n",
+        agent.display()
+    );
+    let e = rhea_lab::experiment::Experiment::parse(&text, "huge.toml", dir.path()).unwrap_err().to_string();
+    assert!(e.starts_with("huge.toml:2:15: the grid has 4000000000000 runs"), "{e}");
+    assert!(e.contains("maximum 10000000"), "{e}");
+}
