@@ -202,7 +202,7 @@ impl Experiment {
                     variants.len(),
                     raw.games.get_ref().len(),
                     raw.levels.get_ref().len(),
-                    MAX_RUNS as u64 * ROW_BYTES / 1_000_000_000
+                    MAX_RUNS * ROW_BYTES / 1_000_000_000
                 ),
             ));
         }
