@@ -542,6 +542,15 @@ impl GameDef {
                                 format!("sprite `{name}` has no class and cannot be placed"),
                             ));
                         }
+                        if level_sprites.len() >= MAX_SPRITES as usize {
+                            // GVGAI would silently drop the rest of the level; a level it cannot build is broken.
+                            return Err(VgdlError::new(
+                                &level.file,
+                                row + 1,
+                                col + 1,
+                                format!("the level places more than {MAX_SPRITES} sprites (GVGAI's limit) by here"),
+                            ));
+                        }
                         level_sprites.push((id, col as i32 * block_size, row as i32 * block_size));
                     }
                 } else if c != ' ' {

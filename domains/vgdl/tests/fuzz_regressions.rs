@@ -50,3 +50,13 @@ fn fuzz_findings_stay_fixed() {
         failures.join("\n")
     );
 }
+
+#[test]
+fn a_level_past_gvgai_sprite_limit_is_a_located_error() {
+    let row: String = "w".repeat(120);
+    let level = format!("A{}\n{}", &row[1..], format!("{row}\n").repeat(90));
+    let e = VgdlGame::from_sources(GAME, "fixed.txt", &level, "big_lvl0.txt").unwrap_err();
+    assert_eq!(e.file, "big_lvl0.txt");
+    assert!(e.message.contains("more than 10000 sprites"), "{e}");
+    assert!(e.line > 1, "{e}");
+}
