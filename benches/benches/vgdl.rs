@@ -18,28 +18,7 @@ use rand::{Rng, SeedableRng};
 use rhea_core::Game;
 use rhea_vgdl::{State, VgdlGame};
 
-const GAMES: [&str; 20] = [
-    "aliens",
-    "bait",
-    "butterflies",
-    "camelRace",
-    "chase",
-    "chopper",
-    "crossfire",
-    "digdug",
-    "escape",
-    "hungrybirds",
-    "infection",
-    "intersection",
-    "lemmings",
-    "missilecommand",
-    "modality",
-    "plaqueattack",
-    "roguelike",
-    "seaquest",
-    "survivezombies",
-    "waitforbreakfast",
-];
+const GAMES: [&str; 20] = rhea_vgdl::PAPER_GAMES;
 
 const STATES: usize = 256;
 

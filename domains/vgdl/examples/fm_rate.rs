@@ -11,28 +11,7 @@ use rand::{Rng, SeedableRng};
 use rhea_core::Game;
 use rhea_vgdl::{State, VgdlGame};
 
-const GAMES: [&str; 20] = [
-    "aliens",
-    "bait",
-    "butterflies",
-    "camelRace",
-    "chase",
-    "chopper",
-    "crossfire",
-    "digdug",
-    "escape",
-    "hungrybirds",
-    "infection",
-    "intersection",
-    "lemmings",
-    "missilecommand",
-    "modality",
-    "plaqueattack",
-    "roguelike",
-    "seaquest",
-    "survivezombies",
-    "waitforbreakfast",
-];
+const GAMES: [&str; 20] = rhea_vgdl::PAPER_GAMES;
 
 /// This thread's user+system CPU time in seconds (clock ticks of 10 ms).
 fn cpu_seconds() -> f64 {

@@ -91,5 +91,29 @@ pub use state::{Sprite, State, Winner};
 pub use trace::Tracer;
 pub use values::Dir;
 
+/// The 20 games of the seeding paper (Gaina, Lucas, Perez-Liebana, CEC 2017), by their GVGAI file names.
+pub const PAPER_GAMES: [&str; 20] = [
+    "aliens",
+    "bait",
+    "butterflies",
+    "camelRace",
+    "chase",
+    "chopper",
+    "crossfire",
+    "digdug",
+    "escape",
+    "hungrybirds",
+    "infection",
+    "intersection",
+    "lemmings",
+    "missilecommand",
+    "modality",
+    "plaqueattack",
+    "roguelike",
+    "seaquest",
+    "survivezombies",
+    "waitforbreakfast",
+];
+
 /// Where the project's own versions of the 20 games live (`<game>.txt`, `<game>_lvl<N>.txt`).
 pub const BUNDLED_GAMES_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/games");

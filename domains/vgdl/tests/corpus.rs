@@ -9,28 +9,7 @@ use rand_chacha::ChaCha8Rng;
 use rhea_core::Game;
 use rhea_vgdl::VgdlGame;
 
-const GAMES: [&str; 20] = [
-    "aliens",
-    "bait",
-    "butterflies",
-    "camelRace",
-    "chase",
-    "chopper",
-    "crossfire",
-    "digdug",
-    "escape",
-    "hungrybirds",
-    "infection",
-    "intersection",
-    "lemmings",
-    "missilecommand",
-    "modality",
-    "plaqueattack",
-    "roguelike",
-    "seaquest",
-    "survivezombies",
-    "waitforbreakfast",
-];
+const GAMES: [&str; 20] = rhea_vgdl::PAPER_GAMES;
 
 #[test]
 fn all_games_and_levels_load_and_play() {

@@ -4,28 +4,7 @@
 use rhea_vgdl::{GameAst, parse_game, parse_level};
 use std::path::PathBuf;
 
-const GAMES: [&str; 20] = [
-    "aliens",
-    "bait",
-    "butterflies",
-    "camelRace",
-    "chase",
-    "chopper",
-    "crossfire",
-    "digdug",
-    "escape",
-    "hungrybirds",
-    "infection",
-    "intersection",
-    "lemmings",
-    "missilecommand",
-    "modality",
-    "plaqueattack",
-    "roguelike",
-    "seaquest",
-    "survivezombies",
-    "waitforbreakfast",
-];
+const GAMES: [&str; 20] = rhea_vgdl::PAPER_GAMES;
 
 fn gvgai_dir() -> Option<PathBuf> {
     match std::env::var_os("RHEA_GVGAI_DIR") {

@@ -145,28 +145,7 @@ fn all_twenty_gvgai_games_render_with_unique_glyphs() {
         return;
     };
     let dir = std::path::Path::new(&dir);
-    let games = [
-        "aliens",
-        "bait",
-        "butterflies",
-        "camelRace",
-        "chase",
-        "chopper",
-        "crossfire",
-        "digdug",
-        "escape",
-        "hungrybirds",
-        "infection",
-        "intersection",
-        "lemmings",
-        "missilecommand",
-        "modality",
-        "plaqueattack",
-        "roguelike",
-        "seaquest",
-        "survivezombies",
-        "waitforbreakfast",
-    ];
+    let games = rhea_vgdl::PAPER_GAMES;
     for name in games {
         let text = std::fs::read_to_string(dir.join(format!("{name}.txt"))).unwrap();
         let level = std::fs::read_to_string(dir.join(format!("{name}_lvl0.txt"))).unwrap();

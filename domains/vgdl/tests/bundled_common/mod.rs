@@ -7,28 +7,7 @@ use rhea_vgdl::{BUNDLED_GAMES_DIR, VgdlGame};
 use std::path::Path;
 
 /// The paper's 20 games, in the order of its table.
-pub const GAMES: [&str; 20] = [
-    "aliens",
-    "bait",
-    "butterflies",
-    "camelRace",
-    "chase",
-    "chopper",
-    "crossfire",
-    "digdug",
-    "escape",
-    "hungrybirds",
-    "infection",
-    "intersection",
-    "lemmings",
-    "missilecommand",
-    "modality",
-    "plaqueattack",
-    "roguelike",
-    "seaquest",
-    "survivezombies",
-    "waitforbreakfast",
-];
+pub const GAMES: [&str; 20] = rhea_vgdl::PAPER_GAMES;
 
 /// Levels per game.
 pub const LEVELS: usize = 5;
