@@ -1039,23 +1039,15 @@ fn default_props(class: SpriteClass) -> Props {
             p.is_oriented = true;
         }
         Flicker | Spreader => p.limit = 1,
-        RandomMissile => {
-            p.speed = 1.0;
-            p.is_oriented = true;
-        }
         OrientedFlicker => {
             p.limit = 1;
             p.is_oriented = true;
         }
-        Missile => {
+        Missile | RandomMissile => {
             p.speed = 1.0;
             p.is_oriented = true;
         }
-        RandomNPC => {
-            p.speed = 1.0;
-            p.is_npc = true;
-        }
-        Chaser => {
+        RandomNPC | Chaser => {
             p.speed = 1.0;
             p.is_npc = true;
         }
