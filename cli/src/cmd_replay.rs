@@ -38,7 +38,7 @@ pub fn run(args: &ReplayArgs) -> Result<()> {
     let text =
         std::fs::read_to_string(&args.actions).with_context(|| format!("cannot read {}", args.actions.display()))?;
     let file = rhea_vgdl::parse_actions_file(&text, &args.actions.display().to_string())?;
-    let r = rhea_lab::replay::replay(&game, &file, args.seed)
+    let r = rhea_vgdl::replay::replay(&game, &file, args.seed)
         .map_err(|e| anyhow::anyhow!("{}: {e}", args.actions.display()))?;
     if let Some(path) = &args.trace {
         let mut body = r.trace.join("\n");

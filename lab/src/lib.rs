@@ -24,7 +24,6 @@ pub mod domains;
 pub mod experiment;
 pub mod merge;
 pub mod play;
-pub mod replay;
 pub mod report;
 pub mod row;
 pub mod runner;

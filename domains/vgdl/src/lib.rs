@@ -64,6 +64,7 @@ pub mod java_random;
 pub mod level;
 pub mod parse;
 pub mod render;
+pub mod replay;
 
 pub use actions_file::{ActionsFile, ActionsHeader, parse_actions_file};
 pub use ast::{GameAst, Interaction, Mapping, Param, Pos, SpriteNode, Termination};

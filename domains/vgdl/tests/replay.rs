@@ -7,8 +7,7 @@
 
 use std::path::{Path, PathBuf};
 
-use rhea_core::Game;
-use rhea_vgdl::{JavaRandom, Tracer, VgdlGame, actions, parse_actions_file};
+use rhea_vgdl::{VgdlGame, parse_actions_file};
 
 fn dirs() -> Option<(PathBuf, PathBuf)> {
     let games = std::env::var_os("RHEA_GVGAI_DIR").map(PathBuf::from);
@@ -37,37 +36,24 @@ fn replay(games: &Path, recs: &Path, stem: &str) -> Result<(), String> {
     let actions_path = recs.join(format!("{stem}.actions.txt"));
     let af =
         parse_actions_file(&read(&actions_path)?, &actions_path.display().to_string()).map_err(|e| e.to_string())?;
-    let seed = af.header.as_ref().ok_or("no header")?.seed;
     let expected = read(&recs.join(format!("{stem}.trace.jsonl")))?;
-    let mut rng = JavaRandom::new(seed);
-    let mut state = game.initial_state(&mut rng);
-    let mut tracer = Tracer::new();
-    let mut lines = expected.lines();
-    let mut acts = af.actions.iter();
-    let mut t = -1;
-    loop {
-        let ours = tracer.line(&game, &state);
-        match lines.next() {
-            Some(theirs) if theirs == ours => {}
-            Some(theirs) => return Err(format!("line t={t}\n  java: {theirs}\n  rhea: {ours}")),
-            None => return Err(format!("trace ends before rhea's t={t}")),
-        }
-        if game.is_over(&state) {
-            break;
-        }
-        // act() is only called when the avatar can act; the action file lists exactly those calls.
-        let can_act = game.avatar_alive(&state);
-        let a = if can_act {
-            let name = acts.next().ok_or_else(|| format!("actions run out at t={}", t + 1))?;
-            actions::by_name(name).unwrap_or(actions::NIL)
-        } else {
-            actions::NIL
-        };
-        game.advance(&mut state, a, &mut rng);
-        t += 1;
+    if af.header.is_none() {
+        return Err("no header".into());
     }
-    if let Some(extra) = lines.next() {
-        return Err(format!("rhea ended at t={t}, java continues: {extra}"));
+    let r = rhea_vgdl::replay::replay(&game, &af, None)?;
+    if r.unused_actions > 0 {
+        return Err(format!("the game ended with {} recorded actions unused", r.unused_actions));
+    }
+    let mut theirs = expected.lines();
+    for (i, ours) in r.trace.iter().enumerate() {
+        match theirs.next() {
+            Some(t) if t == ours => {}
+            Some(t) => return Err(format!("line t={}\n  java: {t}\n  rhea: {ours}", i as i64 - 1)),
+            None => return Err(format!("trace ends before rhea's t={}", i as i64 - 1)),
+        }
+    }
+    if let Some(extra) = theirs.next() {
+        return Err(format!("rhea ended at t={}, java continues: {extra}", r.trace.len() as i64 - 2));
     }
     Ok(())
 }

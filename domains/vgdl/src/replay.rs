@@ -1,7 +1,8 @@
 //! Replaying an action list on a VGDL game, GVGAI style, with a per-tick trace.
 
 use rhea_core::{Game, Outcome};
-use rhea_vgdl::{ActionsFile, JavaRandom, Tracer, VgdlGame, actions};
+
+use crate::{ActionsFile, JavaRandom, Tracer, VgdlGame, actions};
 
 /// What a replay came to.
 #[derive(Clone, Debug, PartialEq)]
