@@ -260,6 +260,8 @@ pub struct GameDef {
     /// A number no other definition's static masks had (0: none built yet): caches of mask lookups that
     /// outlive one tick (`engine::cells::MaskCache`) are keyed by it.
     pub mask_uid: u64,
+    /// Which type pairs and types the collision search's per-tick touch masks cover (`engine::touch`).
+    pub(crate) touch: crate::engine::TouchPlan,
     /// Column of each pixel x in `0..screen width` (`x / block_size`), built with `static_cell_types`: a
     /// rectangle's cells clamped into the grid are two table loads per axis instead of divisions.
     pub col_of: Vec<u16>,

@@ -181,6 +181,7 @@ pub(crate) fn compile(ast: &GameAst, level: &LevelText, diag: &mut Diag) -> Resu
         static_cell_types: Vec::new(),
         max_sprites: MAX_SPRITES,
         mask_uid: 0,
+        touch: Default::default(),
         col_of: Vec::new(),
         row_of: Vec::new(),
         paths,

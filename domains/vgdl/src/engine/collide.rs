@@ -126,11 +126,12 @@ struct Sweep<'a> {
 /// Pair effects, grouped by pair in order of first definition. The second list is a snapshot of the groups
 /// when the effect starts: moving sprites by their count then, static ones through the cell grid.
 fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngCore, sc: &mut Scratch) {
-    let Scratch { group, lens, sweep, cand, near, first, hits, masks, .. } = sc;
+    let Scratch { group, lens, sweep, cand, near, first, hits, masks, touch, flens, .. } = sc;
     if def.continuous {
         crate::continuous::collide::pair_effects(def, rules, st, rng, group, first, cand, hits);
         return;
     }
+    touch.build(def, st, masks, sweep);
     for (a, b, efs) in &rules.pairs {
         let subs_b = &def.types[*b as usize].subtypes;
         let subs_a = &def.types[*a as usize].subtypes;
@@ -141,6 +142,12 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
             }
             // Many lines name types that have no sprite now (transformed-into types, spent spawners).
             if !subs_a.iter().any(|&t| st.type_len(t) > 0 || st.static_live[t as usize] > 0) {
+                continue;
+            }
+            let first_dynamic_only = subs_a.iter().all(|&t| st.static_live[t as usize] == 0);
+            // Moving first sprites while the touch masks hold: the line, or a first sprite, that overlaps
+            // nothing of the second list is skipped without a search.
+            if touch.valid && first_dynamic_only && !touch.line_may_hit(subs_a, types_b) {
                 continue;
             }
             lens.clear();
@@ -155,6 +162,38 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                 continue;
             }
             let moves_others = rules.effects[e].moves_others;
+            let long_rank = lens.iter().position(|&n| n as usize >= SWEEP_MIN).unwrap_or(usize::MAX);
+            let mut sw = Sweep { list: sweep, dirty: true, max_w: 0 };
+            if touch.valid && first_dynamic_only {
+                // The first list is each subtype's sprites at the effect's start, in group order; a type's
+                // list only grows at its end during event handling, so the first `flens` entries are it.
+                flens.clear();
+                flens.extend(subs_a.iter().map(|&t| st.type_len(t) as u32));
+                let mut searched = 0;
+                for (ra, &sub) in subs_a.iter().enumerate() {
+                    for k in 0..flens[ra] as usize {
+                        let s1 = st.type_nth(sub, k);
+                        if touch.valid && !touch.may_hit(def, st, s1, types_b) {
+                            continue;
+                        }
+                        searched += 1;
+                        // Sorting a long second list pays only when enough first sprites search it.
+                        let sweep_rank = if searched >= SWEEP_FIRST_MIN { long_rank } else { usize::MAX };
+                        hits.clear();
+                        collect_hits(def, st, s1, subs_b, lens, any_static, sweep_rank, &mut sw, cand, hits);
+                        for &s2 in hits.iter() {
+                            if !is_killed(st, s1) && rects_intersect(rect(def, st, s1), rect(def, st, s2)) {
+                                let created = st.sprites.len();
+                                let sc = run(def, rules, st, rng, group, e, s1, s2);
+                                st.score += sc;
+                                sw.dirty = true;
+                                touch.changed(st, s1, s2, moves_others, created);
+                            }
+                        }
+                    }
+                }
+                continue;
+            }
             first.clear();
             let first_static_only = subs_a.iter().all(|&t| st.type_len(t) == 0);
             if first_static_only && !any_static && !moves_others {
@@ -164,22 +203,15 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                 for &sub in subs_a {
                     group_into(def, st, sub, first);
                 }
-                let first_dynamic_only = subs_a.iter().all(|&t| st.static_live[t as usize] == 0);
                 let disjoint = !subs_a.iter().any(|&t| group_len(st, t) > 0 && subs_b.contains(&t));
                 if first.len() >= SWEEP_MIN && first_dynamic_only && !any_static && !moves_others && disjoint {
-                    narrow_first(def, st, subs_b, lens, first, sweep, cand, near);
+                    narrow_first(def, st, subs_b, lens, first, sw.list, cand, near);
                 }
             }
             if first.is_empty() {
                 continue;
             }
-            // Sorting a long second list pays only when enough first sprites search it.
-            let sweep_rank = if first.len() >= SWEEP_FIRST_MIN {
-                lens.iter().position(|&n| n as usize >= SWEEP_MIN).unwrap_or(usize::MAX)
-            } else {
-                usize::MAX
-            };
-            let mut sw = Sweep { list: sweep, dirty: true, max_w: 0 };
+            let sweep_rank = if first.len() >= SWEEP_FIRST_MIN { long_rank } else { usize::MAX };
             // With only static sprites in the second list (the common `mover wall` line), a first sprite
             // whose cells hold none of their types has no hit; the level's masks say so in a few loads.
             let statics_only = lens.iter().all(|&n| n == 0);
@@ -195,9 +227,11 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                 collect_hits(def, st, s1, subs_b, lens, any_static, sweep_rank, &mut sw, cand, hits);
                 for &s2 in hits.iter() {
                     if !is_killed(st, s1) && rects_intersect(rect(def, st, s1), rect(def, st, s2)) {
+                        let created = st.sprites.len();
                         let sc = run(def, rules, st, rng, group, e, s1, s2);
                         st.score += sc;
                         sw.dirty = true;
+                        touch.changed(st, s1, s2, moves_others, created);
                     }
                 }
             }

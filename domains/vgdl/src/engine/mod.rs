@@ -14,12 +14,14 @@ mod chase;
 mod collide;
 mod npc;
 mod terminate;
+mod touch;
 
 use std::cell::RefCell;
 
 use rand::RngCore;
 
 pub(crate) use build::{initial_state, split_statics};
+pub(crate) use touch::{TouchPlan, plan as plan_touch};
 
 use crate::actions;
 use crate::def::{GameDef, MAX_TIMESTEPS};
@@ -43,6 +45,8 @@ pub(crate) struct Scratch {
     dirs: Vec<Dir>,
     targets: Vec<u32>,
     masks: cells::MaskCache,
+    touch: touch::Touch,
+    flens: Vec<u32>,
 }
 
 thread_local! {
