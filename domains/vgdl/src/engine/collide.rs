@@ -187,7 +187,7 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                                 let sc = run(def, rules, st, rng, group, e, s1, s2);
                                 st.score += sc;
                                 sw.dirty = true;
-                                touch.changed(st, s1, s2, moves_others, created);
+                                touch.changed(def, st, masks, (s1, s2), moves_others, created);
                             }
                         }
                     }
@@ -231,7 +231,7 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                         let sc = run(def, rules, st, rng, group, e, s1, s2);
                         st.score += sc;
                         sw.dirty = true;
-                        touch.changed(st, s1, s2, moves_others, created);
+                        touch.changed(def, st, masks, (s1, s2), moves_others, created);
                     }
                 }
             }

@@ -18,7 +18,7 @@ use crate::world::{rect, rects_intersect};
 
 /// Beyond this many changed or created sprites the masks are given up for the tick (each first sprite
 /// would be tested against all of them).
-const DIRTY_MAX: usize = 8;
+const DIRTY_MAX: usize = 16;
 
 /// Type pairs with at most this many sprite pairs are tested pairwise, larger ones through a sweep.
 const DIRECT_MAX: usize = 64;
@@ -30,6 +30,9 @@ pub(crate) struct TouchPlan {
     pairs: Vec<(u16, u16)>,
     /// Types that are a first subtype of some line whose second list has a type with static sprites.
     masked: Vec<u16>,
+    /// Per type: the bits of the types it forms a pair with (what a changed sprite may overlap, for all
+    /// the masks know).
+    partners: Vec<u64>,
 }
 
 /// Builds the plan from the pair lines; empty for continuous physics (whose search is elsewhere).
@@ -39,6 +42,7 @@ pub(crate) fn plan(def: &GameDef, rules: &Rules) -> TouchPlan {
         return plan;
     }
     let has_statics = |t: u16| def.static_slot.get(t as usize).is_some_and(|&s| s != u16::MAX);
+    plan.partners = vec![0; def.types.len()];
     for (a, b, _) in &rules.pairs {
         let (subs_a, subs_b) = (&def.types[*a as usize].subtypes, &def.types[*b as usize].subtypes);
         for &ta in subs_a {
@@ -47,6 +51,8 @@ pub(crate) fn plan(def: &GameDef, rules: &Rules) -> TouchPlan {
                 if !plan.pairs.contains(&p) {
                     plan.pairs.push(p);
                 }
+                plan.partners[ta as usize] |= type_bit(tb);
+                plan.partners[tb as usize] |= type_bit(ta);
             }
             if subs_b.iter().any(|&tb| has_statics(tb)) && !plan.masked.contains(&ta) {
                 plan.masked.push(ta);
@@ -65,6 +71,8 @@ pub(super) struct Touch {
     type_bits: Vec<u64>,
     /// Moving sprites changed or created by an effect since the masks were built.
     dirty: Vec<u32>,
+    /// The bits of the dirty sprites' types.
+    dirty_types: u64,
     /// Whether the masks (with the dirty list) still describe the state.
     pub(super) valid: bool,
 }
@@ -76,6 +84,7 @@ impl Touch {
         self.bits.clear();
         self.bits.resize(n, 0);
         self.dirty.clear();
+        self.dirty_types = 0;
         self.valid = !def.continuous;
         if !self.valid {
             return;
@@ -122,7 +131,7 @@ impl Touch {
     /// Whether some first sprite of `subs_a` may overlap a sprite of the types in `types_b`.
     #[inline]
     pub(super) fn line_may_hit(&self, subs_a: &[u16], types_b: u64) -> bool {
-        !self.dirty.is_empty() || subs_a.iter().any(|&t| self.type_bits[t as usize] & types_b != 0)
+        self.dirty_types & types_b != 0 || subs_a.iter().any(|&t| self.type_bits[t as usize] & types_b != 0)
     }
 
     /// Whether first sprite `s1` (moving) may overlap a sprite of the types in `types_b`.
@@ -132,7 +141,7 @@ impl Touch {
         if m & types_b != 0 {
             return true;
         }
-        if self.dirty.is_empty() {
+        if self.dirty_types & types_b == 0 {
             return false;
         }
         let r1 = rect(def, st, s1);
@@ -144,28 +153,46 @@ impl Touch {
     }
 
     /// Records that an effect ran on (`s1`, `s2`) and that the sprites from index `created` on are new.
-    pub(super) fn changed(&mut self, st: &State, s1: u32, s2: u32, moves_others: bool, created: usize) {
+    /// Each gets the static mask of where it is now and every partner bit (its moving overlaps are not
+    /// searched again), so a line of static second types still skips it when it left their cells.
+    pub(super) fn changed(
+        &mut self,
+        def: &GameDef,
+        st: &State,
+        masks: &mut MaskCache,
+        (s1, s2): (u32, u32),
+        moves_others: bool,
+        created: usize,
+    ) {
+        if !self.valid {
+            return;
+        }
         if moves_others {
             self.valid = false;
             return;
         }
         for s in [s1, s2] {
             if s != NONE && s & STATIC == 0 {
-                self.mark(s);
+                self.mark(def, st, masks, s);
             }
         }
         for i in created..st.sprites.len() {
-            self.mark(i as u32);
+            self.mark(def, st, masks, i as u32);
         }
         if self.dirty.len() > DIRTY_MAX {
             self.valid = false;
         }
     }
 
-    fn mark(&mut self, i: u32) {
-        if let Some(m) = self.bits.get_mut(i as usize) {
-            *m = u64::MAX;
+    fn mark(&mut self, def: &GameDef, st: &State, masks: &mut MaskCache, i: u32) {
+        let Some(s) = st.sprites.get(i as usize) else { return };
+        let m = masks.mask(def, i as usize, (s.x, s.y, s.w, s.h)) | def.touch.partners[s.ty as usize];
+        if self.bits.len() <= i as usize {
+            self.bits.resize(i as usize + 1, u64::MAX);
         }
+        self.bits[i as usize] = m;
+        self.type_bits[s.ty as usize] |= m;
+        self.dirty_types |= type_bit(s.ty);
         if !self.dirty.contains(&i) {
             self.dirty.push(i);
         }
