@@ -8,6 +8,7 @@ use rand::RngCore;
 
 use super::Scratch;
 use super::cells::{MaskCache, clamped_cells, static_mask_of, type_bit};
+use super::touch::Touch;
 use crate::def::GameDef;
 use crate::effects::{Exec, Rules};
 use crate::state::{NONE, STATIC, Sprite, State};
@@ -173,7 +174,7 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                 for (ra, &sub) in subs_a.iter().enumerate() {
                     for k in 0..flens[ra] as usize {
                         let s1 = st.type_nth(sub, k);
-                        if touch.valid && !touch.may_hit(def, st, s1, types_b) {
+                        if touch.valid && !touch.may_hit(s1, types_b) {
                             continue;
                         }
                         searched += 1;
@@ -183,11 +184,11 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                         collect_hits(def, st, s1, subs_b, lens, any_static, sweep_rank, &mut sw, cand, hits);
                         for &s2 in hits.iter() {
                             if !is_killed(st, s1) && rects_intersect(rect(def, st, s1), rect(def, st, s2)) {
-                                let created = st.sprites.len();
+                                let (created, before) = (st.sprites.len(), Touch::before(st, s1, s2));
                                 let sc = run(def, rules, st, rng, group, e, s1, s2);
                                 st.score += sc;
                                 sw.dirty = true;
-                                touch.changed(def, st, masks, (s1, s2), moves_others, created);
+                                touch.changed(def, st, masks, before, moves_others, created);
                             }
                         }
                     }
@@ -227,11 +228,11 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                 collect_hits(def, st, s1, subs_b, lens, any_static, sweep_rank, &mut sw, cand, hits);
                 for &s2 in hits.iter() {
                     if !is_killed(st, s1) && rects_intersect(rect(def, st, s1), rect(def, st, s2)) {
-                        let created = st.sprites.len();
+                        let (created, before) = (st.sprites.len(), Touch::before(st, s1, s2));
                         let sc = run(def, rules, st, rng, group, e, s1, s2);
                         st.score += sc;
                         sw.dirty = true;
-                        touch.changed(def, st, masks, (s1, s2), moves_others, created);
+                        touch.changed(def, st, masks, before, moves_others, created);
                     }
                 }
             }

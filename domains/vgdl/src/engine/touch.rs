@@ -6,19 +6,15 @@
 //! moving sprite, one bit ([`type_bit`]) for every type of a moving sprite it overlaps, among the type pairs
 //! some line names, and the static occupancy mask of its cells. While no effect has run, the state is the
 //! one the masks describe, so a first sprite whose mask has no bit of the line's second types has no hit.
-//! An effect changes at most its two sprites and the sprites it creates (unless it `moves_others`): those
-//! are kept in a short dirty list, which a first sprite is tested against directly; an effect that moves
-//! others, or too many dirty sprites, ends the shortcut for the rest of the tick.
+//! An effect changes at most its two sprites and creates others (unless it `moves_others`, which ends the
+//! masks for the tick): a changed or new sprite gets its mask again, and the sprites it now overlaps its
+//! bit, so the masks stay a superset of what overlaps what.
 
 use super::cells::{MaskCache, type_bit};
 use crate::def::GameDef;
 use crate::effects::Rules;
 use crate::state::{NONE, STATIC, State};
 use crate::world::{rect, rects_intersect};
-
-/// Beyond this many changed or created sprites the masks are given up for the tick (each first sprite
-/// would be tested against all of them).
-const DIRTY_MAX: usize = 16;
 
 /// Type pairs with at most this many sprite pairs are tested pairwise, larger ones through a sweep.
 const DIRECT_MAX: usize = 64;
@@ -30,9 +26,10 @@ pub(crate) struct TouchPlan {
     pairs: Vec<(u16, u16)>,
     /// Types that are a first subtype of some line whose second list has a type with static sprites.
     masked: Vec<u16>,
-    /// Per type: the bits of the types it forms a pair with (what a changed sprite may overlap, for all
-    /// the masks know).
-    partners: Vec<u64>,
+    /// Per type: whether it is in `masked`.
+    is_masked: Vec<bool>,
+    /// Per type: the types it forms a pair with (itself included when a line pairs it with itself).
+    partners: Vec<Vec<u16>>,
 }
 
 /// Builds the plan from the pair lines; empty for continuous physics (whose search is elsewhere).
@@ -42,7 +39,8 @@ pub(crate) fn plan(def: &GameDef, rules: &Rules) -> TouchPlan {
         return plan;
     }
     let has_statics = |t: u16| def.static_slot.get(t as usize).is_some_and(|&s| s != u16::MAX);
-    plan.partners = vec![0; def.types.len()];
+    plan.partners = vec![Vec::new(); def.types.len()];
+    plan.is_masked = vec![false; def.types.len()];
     for (a, b, _) in &rules.pairs {
         let (subs_a, subs_b) = (&def.types[*a as usize].subtypes, &def.types[*b as usize].subtypes);
         for &ta in subs_a {
@@ -50,11 +48,14 @@ pub(crate) fn plan(def: &GameDef, rules: &Rules) -> TouchPlan {
                 let p = (ta.min(tb), ta.max(tb));
                 if !plan.pairs.contains(&p) {
                     plan.pairs.push(p);
+                    plan.partners[ta as usize].push(tb);
+                    if ta != tb {
+                        plan.partners[tb as usize].push(ta);
+                    }
                 }
-                plan.partners[ta as usize] |= type_bit(tb);
-                plan.partners[tb as usize] |= type_bit(ta);
             }
-            if subs_b.iter().any(|&tb| has_statics(tb)) && !plan.masked.contains(&ta) {
+            if subs_b.iter().any(|&tb| has_statics(tb)) && !plan.is_masked[ta as usize] {
+                plan.is_masked[ta as usize] = true;
                 plan.masked.push(ta);
             }
         }
@@ -65,15 +66,11 @@ pub(crate) fn plan(def: &GameDef, rules: &Rules) -> TouchPlan {
 /// The masks of one tick's pair effects, and what changed since they were built.
 #[derive(Default)]
 pub(super) struct Touch {
-    /// Per moving sprite present when built: the type bits of what it overlaps (every bit once dirty).
+    /// Per moving sprite: the type bits of what it overlaps (a superset once effects ran).
     bits: Vec<u64>,
     /// Per type: the union of its sprites' masks.
     type_bits: Vec<u64>,
-    /// Moving sprites changed or created by an effect since the masks were built.
-    dirty: Vec<u32>,
-    /// The bits of the dirty sprites' types.
-    dirty_types: u64,
-    /// Whether the masks (with the dirty list) still describe the state.
+    /// Whether the masks still cover the state (no effect that moves others has run).
     pub(super) valid: bool,
 }
 
@@ -83,8 +80,6 @@ impl Touch {
         let n = st.sprites.len();
         self.bits.clear();
         self.bits.resize(n, 0);
-        self.dirty.clear();
-        self.dirty_types = 0;
         self.valid = !def.continuous;
         if !self.valid {
             return;
@@ -131,36 +126,31 @@ impl Touch {
     /// Whether some first sprite of `subs_a` may overlap a sprite of the types in `types_b`.
     #[inline]
     pub(super) fn line_may_hit(&self, subs_a: &[u16], types_b: u64) -> bool {
-        self.dirty_types & types_b != 0 || subs_a.iter().any(|&t| self.type_bits[t as usize] & types_b != 0)
+        subs_a.iter().any(|&t| self.type_bits[t as usize] & types_b != 0)
     }
 
     /// Whether first sprite `s1` (moving) may overlap a sprite of the types in `types_b`.
     #[inline]
-    pub(super) fn may_hit(&self, def: &GameDef, st: &State, s1: u32, types_b: u64) -> bool {
-        let Some(&m) = self.bits.get(s1 as usize) else { return true };
-        if m & types_b != 0 {
-            return true;
-        }
-        if self.dirty_types & types_b == 0 {
-            return false;
-        }
-        let r1 = rect(def, st, s1);
-        self.dirty.iter().any(|&d| {
-            d != s1
-                && st.sprites.get(d as usize).is_some_and(|s| type_bit(s.ty) & types_b != 0)
-                && rects_intersect(r1, rect(def, st, d))
-        })
+    pub(super) fn may_hit(&self, s1: u32, types_b: u64) -> bool {
+        self.bits.get(s1 as usize).is_none_or(|&m| m & types_b != 0)
     }
 
-    /// Records that an effect ran on (`s1`, `s2`) and that the sprites from index `created` on are new.
-    /// Each gets the static mask of where it is now and every partner bit (its moving overlaps are not
-    /// searched again), so a line of static second types still skips it when it left their cells.
+    /// What an effect's sprites look like before it runs, for [`Touch::changed`].
+    #[inline]
+    pub(super) fn before(st: &State, s1: u32, s2: u32) -> [Shape; 2] {
+        [shape(st, s1), shape(st, s2)]
+    }
+
+    /// Brings the masks up to date after an effect ran: the sprites of `before` whose rectangle or type
+    /// changed, and the sprites from index `created` on (new ones), get exact masks, and the sprites
+    /// they now overlap get their bits; stale bits stay (a superset). An effect that moves other
+    /// sprites ends the masks for the tick.
     pub(super) fn changed(
         &mut self,
         def: &GameDef,
         st: &State,
         masks: &mut MaskCache,
-        (s1, s2): (u32, u32),
+        before: [Shape; 2],
         moves_others: bool,
         created: usize,
     ) {
@@ -171,31 +161,52 @@ impl Touch {
             self.valid = false;
             return;
         }
-        for s in [s1, s2] {
-            if s != NONE && s & STATIC == 0 {
-                self.mark(def, st, masks, s);
+        for (i, old) in before {
+            if i != NONE && shape(st, i).1 != old {
+                self.refresh(def, st, masks, i);
             }
         }
-        for i in created..st.sprites.len() {
-            self.mark(def, st, masks, i as u32);
-        }
-        if self.dirty.len() > DIRTY_MAX {
-            self.valid = false;
+        if created < st.sprites.len() {
+            self.bits.resize(st.sprites.len(), 0);
+            for i in created..st.sprites.len() {
+                self.refresh(def, st, masks, i as u32);
+            }
         }
     }
 
-    fn mark(&mut self, def: &GameDef, st: &State, masks: &mut MaskCache, i: u32) {
-        let Some(s) = st.sprites.get(i as usize) else { return };
-        let m = masks.mask(def, i as usize, (s.x, s.y, s.w, s.h)) | def.touch.partners[s.ty as usize];
-        if self.bits.len() <= i as usize {
-            self.bits.resize(i as usize + 1, u64::MAX);
+    /// Recomputes moving sprite `d`'s mask where it is now, and adds its type's bit to the sprites it overlaps.
+    fn refresh(&mut self, def: &GameDef, st: &State, masks: &mut MaskCache, d: u32) {
+        let Some(s) = st.sprites.get(d as usize) else { return };
+        let (r, td) = ((s.x, s.y, s.w, s.h), s.ty);
+        let plan = &def.touch;
+        let mut m = if plan.is_masked[td as usize] { masks.mask(def, d as usize, r) } else { 0 };
+        let bd = type_bit(td);
+        for &p in &plan.partners[td as usize] {
+            for &j in st.of_type(p) {
+                if j != d && rects_intersect(r, rect(def, st, j)) {
+                    m |= type_bit(p);
+                    if let Some(bj) = self.bits.get_mut(j as usize) {
+                        *bj |= bd;
+                    }
+                    self.type_bits[p as usize] |= bd;
+                }
+            }
         }
-        self.bits[i as usize] = m;
-        self.type_bits[s.ty as usize] |= m;
-        self.dirty_types |= type_bit(s.ty);
-        if !self.dirty.contains(&i) {
-            self.dirty.push(i);
+        if let Some(b) = self.bits.get_mut(d as usize) {
+            *b = m;
         }
+        self.type_bits[td as usize] |= m;
+    }
+}
+
+/// A moving sprite's type and rectangle, to tell whether an effect changed it (`NONE` for none or static).
+pub(super) type Shape = (u32, (u16, i32, i32, i32, i32));
+
+#[inline]
+fn shape(st: &State, i: u32) -> Shape {
+    match st.sprites.get(i as usize) {
+        Some(s) if i & STATIC == 0 => (i, (s.ty, s.x, s.y, s.w, s.h)),
+        _ => (NONE, (0, 0, 0, 0, 0)),
     }
 }
 
