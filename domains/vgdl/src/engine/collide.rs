@@ -165,6 +165,9 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
             let moves_others = rules.effects[e].moves_others;
             let long_rank = lens.iter().position(|&n| n as usize >= SWEEP_MIN).unwrap_or(usize::MAX);
             let mut sw = Sweep { list: sweep, dirty: true, max_w: 0 };
+            // With only static sprites in the second list (the common `mover wall` line), a first sprite
+            // whose cells hold none of their types has no hit; the level's masks say so in a few loads.
+            let statics_only = lens.iter().all(|&n| n == 0);
             if touch.valid && first_dynamic_only {
                 // The first list is each subtype's sprites at the effect's start, in group order; a type's
                 // list only grows at its end during event handling, so the first `flens` entries are it.
@@ -174,7 +177,12 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                 for (ra, &sub) in subs_a.iter().enumerate() {
                     for k in 0..flens[ra] as usize {
                         let s1 = st.type_nth(sub, k);
-                        if touch.valid && !touch.may_hit(s1, types_b) {
+                        if touch.valid {
+                            if !touch.may_hit(s1, types_b) {
+                                continue;
+                            }
+                        } else if statics_only && masks.mask(def, s1 as usize, rect(def, st, s1)) & types_b == 0 {
+                            // The masks ended during this line: the old pre-test of statics-only lines.
                             continue;
                         }
                         searched += 1;
@@ -213,9 +221,6 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                 continue;
             }
             let sweep_rank = if first.len() >= SWEEP_FIRST_MIN { long_rank } else { usize::MAX };
-            // With only static sprites in the second list (the common `mover wall` line), a first sprite
-            // whose cells hold none of their types has no hit; the level's masks say so in a few loads.
-            let statics_only = lens.iter().all(|&n| n == 0);
             for &s1 in first.iter() {
                 if statics_only {
                     let r1 = rect(def, st, s1);

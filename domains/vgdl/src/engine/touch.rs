@@ -16,6 +16,10 @@ use crate::effects::Rules;
 use crate::state::{NONE, STATIC, State};
 use crate::world::{rect, rects_intersect};
 
+/// Beyond this many changed or created sprites in a tick, the masks are given up for the rest of it
+/// (each refresh searches the sprite's partners, dearer than the old search when effects are many).
+const REFRESH_MAX: usize = 0;
+
 /// Type pairs with at most this many sprite pairs are tested pairwise, larger ones through a sweep.
 const DIRECT_MAX: usize = 64;
 
@@ -72,6 +76,8 @@ pub(super) struct Touch {
     type_bits: Vec<u64>,
     /// Whether the masks still cover the state (no effect that moves others has run).
     pub(super) valid: bool,
+    /// Sprites refreshed this tick.
+    refreshed: usize,
 }
 
 impl Touch {
@@ -81,6 +87,7 @@ impl Touch {
         self.bits.clear();
         self.bits.resize(n, 0);
         self.valid = !def.continuous;
+        self.refreshed = 0;
         if !self.valid {
             return;
         }
@@ -158,6 +165,12 @@ impl Touch {
             return;
         }
         if moves_others {
+            self.valid = false;
+            return;
+        }
+        let n = before.iter().filter(|&&(i, old)| i != NONE && shape(st, i).1 != old).count() + st.sprites.len() - created;
+        self.refreshed += n;
+        if self.refreshed > REFRESH_MAX {
             self.valid = false;
             return;
         }
