@@ -82,6 +82,7 @@ pub(super) struct Touch {
 
 impl Touch {
     /// Builds the masks for the state as pair effects start. `keys` is scratch space for the sweeps.
+    #[inline(never)]
     pub(super) fn build(&mut self, def: &GameDef, st: &State, masks: &mut MaskCache, keys: &mut Vec<u64>) {
         let n = st.sprites.len();
         self.bits.clear();
