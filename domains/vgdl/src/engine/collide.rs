@@ -132,7 +132,7 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
         crate::continuous::collide::pair_effects(def, rules, st, rng, group, first, cand, hits);
         return;
     }
-    touch.build(def, st, masks, sweep);
+    touch.begin(def, st, masks, sweep);
     for (a, b, efs) in &rules.pairs {
         let subs_b = &def.types[*b as usize].subtypes;
         let subs_a = &def.types[*a as usize].subtypes;
@@ -149,6 +149,7 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
             // Moving first sprites while the touch masks hold: the line, or a first sprite, that overlaps
             // nothing of the second list is skipped without a search.
             if touch.valid && first_dynamic_only && !touch.line_may_hit(subs_a, types_b) {
+                touch.skips += 4;
                 continue;
             }
             lens.clear();
@@ -179,8 +180,10 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                         let s1 = st.type_nth(sub, k);
                         if touch.valid {
                             if !touch.may_hit(s1, types_b) {
+                                touch.skips += 1;
                                 continue;
                             }
+                            touch.searches += 1;
                         } else if statics_only && masks.mask(def, s1 as usize, rect(def, st, s1)) & types_b == 0 {
                             // The masks ended during this line: the old pre-test of statics-only lines.
                             continue;
@@ -233,6 +236,11 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                 collect_hits(def, st, s1, subs_b, lens, any_static, sweep_rank, &mut sw, cand, hits);
                 for &s2 in hits.iter() {
                     if !is_killed(st, s1) && rects_intersect(rect(def, st, s1), rect(def, st, s2)) {
+                        if !touch.valid {
+                            st.score += run(def, rules, st, rng, group, e, s1, s2);
+                            sw.dirty = true;
+                            continue;
+                        }
                         let (created, before) = (st.sprites.len(), Touch::before(st, s1, s2));
                         let sc = run(def, rules, st, rng, group, e, s1, s2);
                         st.score += sc;

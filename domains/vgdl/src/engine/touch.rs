@@ -18,7 +18,16 @@ use crate::world::{rect, rects_intersect};
 
 /// Beyond this many changed or created sprites in a tick, the masks are given up for the rest of it
 /// (each refresh searches the sprite's partners, dearer than the old search when effects are many).
-const REFRESH_MAX: usize = 0;
+const REFRESH_MAX: usize = 16;
+
+/// Ticks over which the masks' savings are weighed against their cost.
+const WINDOW: u32 = 64;
+
+/// The masks stay on while they save this many searches per search or refresh made.
+const PAY_RATIO: u32 = 3;
+
+/// Ticks the masks stay off once they did not pay.
+const OFF_TICKS: u32 = 1024;
 
 /// Type pairs with at most this many sprite pairs are tested pairwise, larger ones through a sweep.
 const DIRECT_MAX: usize = 64;
@@ -78,12 +87,45 @@ pub(super) struct Touch {
     pub(super) valid: bool,
     /// Sprites refreshed this tick.
     refreshed: usize,
+    /// The definition the counters below are for (`GameDef::mask_uid`).
+    uid: u64,
+    /// Ticks counted in the current window.
+    ticks: u32,
+    /// First-sprite searches the masks saved in the window (a skipped line counts as a few).
+    pub(super) skips: u32,
+    /// Searches made anyway, and refreshes (which cost about as much), in the window.
+    pub(super) searches: u32,
+    /// Ticks left with the masks switched off.
+    off: u32,
 }
 
 impl Touch {
+    /// Starts a tick's pair effects: builds the masks, unless they have not been paying on this thread
+    /// for this game. Whether they pay depends on the game (how many first sprites overlap nothing, how
+    /// many effects run), so each thread measures it: over a window of ticks, the masks stay on while
+    /// they save at least [`PAY_RATIO`] searches per search or refresh they cost, else they are off for
+    /// [`OFF_TICKS`] ticks and measured again. The choice changes only the work, never a result.
+    pub(super) fn begin(&mut self, def: &GameDef, st: &State, masks: &mut MaskCache, keys: &mut Vec<u64>) {
+        if self.uid != def.mask_uid {
+            (self.uid, self.ticks, self.skips, self.searches, self.off) = (def.mask_uid, 0, 0, 0, 0);
+        }
+        if self.off > 0 {
+            self.off -= 1;
+            self.valid = false;
+            return;
+        }
+        self.build(def, st, masks, keys);
+        self.ticks += 1;
+        if self.ticks == WINDOW {
+            if self.skips < PAY_RATIO * self.searches {
+                self.off = OFF_TICKS;
+            }
+            (self.ticks, self.skips, self.searches) = (0, 0, 0);
+        }
+    }
+
     /// Builds the masks for the state as pair effects start. `keys` is scratch space for the sweeps.
-    #[inline(never)]
-    pub(super) fn build(&mut self, def: &GameDef, st: &State, masks: &mut MaskCache, keys: &mut Vec<u64>) {
+    fn build(&mut self, def: &GameDef, st: &State, masks: &mut MaskCache, keys: &mut Vec<u64>) {
         let n = st.sprites.len();
         self.bits.clear();
         self.bits.resize(n, 0);
@@ -191,6 +233,7 @@ impl Touch {
     /// Recomputes moving sprite `d`'s mask where it is now, and adds its type's bit to the sprites it overlaps.
     fn refresh(&mut self, def: &GameDef, st: &State, masks: &mut MaskCache, d: u32) {
         let Some(s) = st.sprites.get(d as usize) else { return };
+        self.searches += 1;
         let (r, td) = ((s.x, s.y, s.w, s.h), s.ty);
         let plan = &def.touch;
         let mut m = if plan.is_masked[td as usize] { masks.mask(def, d as usize, r) } else { 0 };
