@@ -109,6 +109,12 @@ impl Touch {
         if self.uid != def.mask_uid {
             (self.uid, self.ticks, self.skips, self.searches, self.off) = (def.mask_uid, 0, 0, 0, 0);
         }
+        #[cfg(test)]
+        match tests::MODE.with(|m| m.get()) {
+            tests::Mode::On => self.off = 0,
+            tests::Mode::Off => self.off = 1,
+            tests::Mode::Adaptive => {}
+        }
         if self.off > 0 {
             self.off -= 1;
             self.valid = false;
@@ -211,7 +217,8 @@ impl Touch {
             self.valid = false;
             return;
         }
-        let n = before.iter().filter(|&&(i, old)| i != NONE && shape(st, i).1 != old).count() + st.sprites.len() - created;
+        let n =
+            before.iter().filter(|&&(i, old)| i != NONE && shape(st, i).1 != old).count() + st.sprites.len() - created;
         self.refreshed += n;
         if self.refreshed > REFRESH_MAX {
             self.valid = false;
@@ -311,14 +318,7 @@ fn self_pairs(def: &GameDef, st: &State, l: &[u32], keys: &mut Vec<u64>, hit: &m
 }
 
 /// Every overlapping pair of a sprite of `la` and one of `lb` (distinct lists of distinct types).
-fn cross_pairs(
-    def: &GameDef,
-    st: &State,
-    la: &[u32],
-    lb: &[u32],
-    keys: &mut Vec<u64>,
-    hit: &mut impl FnMut(u32, u32),
-) {
+fn cross_pairs(def: &GameDef, st: &State, la: &[u32], lb: &[u32], keys: &mut Vec<u64>, hit: &mut impl FnMut(u32, u32)) {
     keys.clear();
     let mut max_w = 0;
     for (p, &j) in lb.iter().enumerate() {
@@ -339,5 +339,76 @@ fn cross_pairs(
                 hit(i, j);
             }
         }
+    }
+}
+
+#[cfg(test)]
+pub(super) mod tests {
+    use std::cell::Cell;
+
+    use rand::rngs::SmallRng;
+    use rand::{Rng, SeedableRng};
+    use rhea_core::Game;
+
+    use crate::{PAPER_GAMES, VgdlGame};
+
+    /// Forces the masks on or off on this thread (tests only).
+    #[derive(Clone, Copy, PartialEq, Eq)]
+    pub(crate) enum Mode {
+        Adaptive,
+        On,
+        Off,
+    }
+
+    thread_local! {
+        pub(crate) static MODE: Cell<Mode> = const { Cell::new(Mode::Adaptive) };
+    }
+
+    /// Plays one episode of random actions from `seed` in `mode`, recording every tick's sprites and score.
+    fn play(game: &VgdlGame, seed: u64, ticks: usize, mode: Mode) -> Vec<(Vec<crate::Sprite>, f64, bool)> {
+        MODE.with(|m| m.set(mode));
+        let mut rng = SmallRng::seed_from_u64(seed);
+        let mut s = game.initial_state(&mut rng);
+        let mut out = Vec::new();
+        for _ in 0..ticks {
+            if game.is_over(&s) {
+                break;
+            }
+            let legal = game.legal_actions(&s);
+            let a = legal[rng.random_range(0..legal.len())];
+            game.advance(&mut s, a, &mut rng);
+            out.push((s.sprites().to_vec(), s.score(), s.is_ended()));
+        }
+        MODE.with(|m| m.set(Mode::Adaptive));
+        out
+    }
+
+    /// The masks change only the work: with them always on, every tick of every level of the 20 games
+    /// under random play ends in the same state as with them off (which is the search they shortcut).
+    #[test]
+    fn the_touch_masks_never_change_a_tick() {
+        let dir = std::path::Path::new(crate::BUNDLED_GAMES_DIR);
+        let mut ticks = 0;
+        let mut effects_games = 0;
+        for name in PAPER_GAMES {
+            let text = std::fs::read_to_string(dir.join(format!("{name}.txt"))).unwrap();
+            for level in 0..5 {
+                let lt = std::fs::read_to_string(dir.join(format!("{name}_lvl{level}.txt"))).unwrap();
+                let game = VgdlGame::from_sources(&text, name, &lt, name).unwrap();
+                if !game.def().touch.pairs.is_empty() {
+                    effects_games += 1;
+                }
+                for seed in 0..3 {
+                    let on = play(&game, seed, 400, Mode::On);
+                    let off = play(&game, seed, 400, Mode::Off);
+                    assert_eq!(on.len(), off.len(), "{name} level {level} seed {seed}: episode lengths differ");
+                    for (t, (a, b)) in on.iter().zip(&off).enumerate() {
+                        assert!(a == b, "{name} level {level} seed {seed}: tick {t} differs with the masks on");
+                    }
+                    ticks += on.len();
+                }
+            }
+        }
+        assert!(effects_games >= 90 && ticks > 50_000, "{effects_games} levels with pairs, {ticks} ticks");
     }
 }
