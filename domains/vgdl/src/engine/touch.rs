@@ -146,30 +146,38 @@ impl Touch {
                 self.bits[i as usize] = masks.mask(def, i as usize, rect(def, st, i));
             }
         }
-        for &(ta, tb) in &plan.pairs {
-            let (la, lb) = (st.of_type(ta), st.of_type(tb));
-            if la.is_empty() || lb.is_empty() {
+        // Only types with moving sprites now, each pair once (from its lower type).
+        let off = &st.type_off;
+        let live = |t: u16| off[t as usize + 1] > off[t as usize];
+        for ta in 0..def.types.len() as u16 {
+            if !live(ta) {
                 continue;
             }
-            let (ba, bb) = (type_bit(ta), type_bit(tb));
-            let bits = &mut self.bits;
-            let mut hit = |i: u32, j: u32| {
-                bits[i as usize] |= bb;
-                bits[j as usize] |= ba;
-            };
-            if ta == tb {
-                self_pairs(def, st, la, keys, &mut hit);
-            } else if la.len() * lb.len() <= DIRECT_MAX {
-                for &i in la {
-                    let r = rect(def, st, i);
-                    for &j in lb {
-                        if rects_intersect(r, rect(def, st, j)) {
-                            hit(i, j);
+            for &tb in &plan.partners[ta as usize] {
+                if tb < ta || !live(tb) {
+                    continue;
+                }
+                let (la, lb) = (st.of_type(ta), st.of_type(tb));
+                let (ba, bb) = (type_bit(ta), type_bit(tb));
+                let bits = &mut self.bits;
+                let mut hit = |i: u32, j: u32| {
+                    bits[i as usize] |= bb;
+                    bits[j as usize] |= ba;
+                };
+                if ta == tb {
+                    self_pairs(def, st, la, keys, &mut hit);
+                } else if la.len() * lb.len() <= DIRECT_MAX {
+                    for &i in la {
+                        let r = rect(def, st, i);
+                        for &j in lb {
+                            if rects_intersect(r, rect(def, st, j)) {
+                                hit(i, j);
+                            }
                         }
                     }
+                } else {
+                    cross_pairs(def, st, la, lb, keys, &mut hit);
                 }
-            } else {
-                cross_pairs(def, st, la, lb, keys, &mut hit);
             }
         }
         self.type_bits.clear();
