@@ -127,7 +127,7 @@ struct Sweep<'a> {
 /// Pair effects, grouped by pair in order of first definition. The second list is a snapshot of the groups
 /// when the effect starts: moving sprites by their count then, static ones through the cell grid.
 fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngCore, sc: &mut Scratch) {
-    let Scratch { group, lens, sweep, cand, near, first, hits, masks, touch, flens, .. } = sc;
+    let Scratch { group, lens, sweep, cand, near, first, hits, masks, touch, .. } = sc;
     if def.continuous {
         crate::continuous::collide::pair_effects(def, rules, st, rng, group, first, cand, hits);
         return;
@@ -169,43 +169,9 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
             // With only static sprites in the second list (the common `mover wall` line), a first sprite
             // whose cells hold none of their types has no hit; the level's masks say so in a few loads.
             let statics_only = lens.iter().all(|&n| n == 0);
-            if touch.valid && first_dynamic_only {
-                // The first list is each subtype's sprites at the effect's start, in group order; a type's
-                // list only grows at its end during event handling, so the first `flens` entries are it.
-                flens.clear();
-                flens.extend(subs_a.iter().map(|&t| st.type_len(t) as u32));
-                let mut searched = 0;
-                for (ra, &sub) in subs_a.iter().enumerate() {
-                    for k in 0..flens[ra] as usize {
-                        let s1 = st.type_nth(sub, k);
-                        if touch.valid {
-                            if !touch.may_hit(s1, types_b) {
-                                touch.skips += 1;
-                                continue;
-                            }
-                            touch.searches += 1;
-                        } else if statics_only && masks.mask(def, s1 as usize, rect(def, st, s1)) & types_b == 0 {
-                            // The masks ended during this line: the old pre-test of statics-only lines.
-                            continue;
-                        }
-                        searched += 1;
-                        // Sorting a long second list pays only when enough first sprites search it.
-                        let sweep_rank = if searched >= SWEEP_FIRST_MIN { long_rank } else { usize::MAX };
-                        hits.clear();
-                        collect_hits(def, st, s1, subs_b, lens, any_static, sweep_rank, &mut sw, cand, hits);
-                        for &s2 in hits.iter() {
-                            if !is_killed(st, s1) && rects_intersect(rect(def, st, s1), rect(def, st, s2)) {
-                                let (created, before) = (st.sprites.len(), Touch::before(st, s1, s2));
-                                let sc = run(def, rules, st, rng, group, e, s1, s2);
-                                st.score += sc;
-                                sw.dirty = true;
-                                touch.changed(def, st, masks, before, moves_others, created);
-                            }
-                        }
-                    }
-                }
-                continue;
-            }
+            // Moving first sprites searched through the touch masks: the line's first list is not narrowed
+            // (the masks skip more), and a long second list is sorted once enough first sprites search it.
+            let touch_line = touch.valid && first_dynamic_only;
             first.clear();
             let first_static_only = subs_a.iter().all(|&t| st.type_len(t) == 0);
             if first_static_only && !any_static && !moves_others {
@@ -216,22 +182,30 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                     group_into(def, st, sub, first);
                 }
                 let disjoint = !subs_a.iter().any(|&t| group_len(st, t) > 0 && subs_b.contains(&t));
-                if first.len() >= SWEEP_MIN && first_dynamic_only && !any_static && !moves_others && disjoint {
+                let narrow = !touch_line && first.len() >= SWEEP_MIN && first_dynamic_only;
+                if narrow && !any_static && !moves_others && disjoint {
                     narrow_first(def, st, subs_b, lens, first, sw.list, cand, near);
                 }
             }
-            if first.is_empty() {
-                continue;
-            }
-            let sweep_rank = if first.len() >= SWEEP_FIRST_MIN { long_rank } else { usize::MAX };
+            let eager = !touch_line && first.len() >= SWEEP_FIRST_MIN;
+            let mut searched = 0;
             for &s1 in first.iter() {
-                if statics_only {
+                if touch_line && touch.valid {
+                    if !touch.may_hit(s1, types_b) {
+                        touch.skips += 1;
+                        continue;
+                    }
+                    touch.searches += 1;
+                } else if statics_only {
                     let r1 = rect(def, st, s1);
                     let m = if s1 & STATIC == 0 { masks.mask(def, s1 as usize, r1) } else { static_mask_of(def, r1) };
                     if m & types_b == 0 {
                         continue;
                     }
                 }
+                searched += 1;
+                // Sorting a long second list pays only when enough first sprites search it.
+                let sweep_rank = if eager || searched >= SWEEP_FIRST_MIN { long_rank } else { usize::MAX };
                 hits.clear();
                 collect_hits(def, st, s1, subs_b, lens, any_static, sweep_rank, &mut sw, cand, hits);
                 for &s2 in hits.iter() {
@@ -242,8 +216,7 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                             continue;
                         }
                         let (created, before) = (st.sprites.len(), Touch::before(st, s1, s2));
-                        let sc = run(def, rules, st, rng, group, e, s1, s2);
-                        st.score += sc;
+                        st.score += run(def, rules, st, rng, group, e, s1, s2);
                         sw.dirty = true;
                         touch.changed(def, st, masks, before, moves_others, created);
                     }

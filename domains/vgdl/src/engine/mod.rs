@@ -46,7 +46,6 @@ pub(crate) struct Scratch {
     targets: Vec<u32>,
     masks: cells::MaskCache,
     touch: touch::Touch,
-    flens: Vec<u32>,
 }
 
 thread_local! {
