@@ -91,9 +91,9 @@ pub(super) struct Touch {
     uid: u64,
     /// Ticks counted in the current window.
     ticks: u32,
-    /// First-sprite searches the masks saved in the window (a skipped line counts as a few).
+    /// First-sprite searches the masks skipped in the window (a skipped line counts as four).
     pub(super) skips: u32,
-    /// Searches made anyway, and refreshes (which cost about as much), in the window.
+    /// Searches made anyway through the masks, and refreshes (which cost about as much), in the window.
     pub(super) searches: u32,
     /// Ticks left with the masks switched off.
     off: u32,
