@@ -254,6 +254,10 @@ pub struct GameDef {
     /// Per level cell (row-major), bit `ty % 64` set for each type with a static sprite there: the static
     /// part of the collision search's occupancy masks.
     pub static_cell_types: Vec<u64>,
+    /// `static_cell_types` ORed over blocks: for `k` in 0..4, `static_blocks[k * cells + c]` covers cell `c`
+    /// and, when bit 0 of `k` is set, the cell right of it, when bit 1 is set, the cell below (and both:
+    /// the 2 x 2 block), clamped at the level's border.
+    pub static_blocks: Vec<u64>,
     /// `addSprite` refuses new sprites beyond this many ([`MAX_SPRITES`] unless
     /// [`LoadOptions::max_sprites`](crate::LoadOptions::max_sprites) lowers it).
     pub max_sprites: i32,

@@ -179,6 +179,7 @@ pub(crate) fn compile(ast: &GameAst, level: &LevelText, diag: &mut Diag) -> Resu
         cell_off: Vec::new(),
         static_slot: vec![u16::MAX; ntypes],
         static_cell_types: Vec::new(),
+        static_blocks: Vec::new(),
         max_sprites: MAX_SPRITES,
         mask_uid: 0,
         touch: Default::default(),

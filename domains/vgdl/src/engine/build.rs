@@ -132,7 +132,22 @@ pub(crate) fn split_statics(def: &mut GameDef, st: &mut State) {
             types[c] |= 1 << (s.ty % 64);
         }
     }
+    // The union over each cell's 1x1, 2x1, 1x2 and 2x2 block (right and down, clamped at the border):
+    // the mask of a sprite no larger than a cell in one load.
+    let (gw, gh) = def.grid;
+    let at = |x: usize, y: usize| types[y.min(gh - 1) * gw + x.min(gw - 1)];
+    let mut blocks = vec![0u64; 4 * ncells];
+    for y in 0..gh {
+        for x in 0..gw {
+            let c = y * gw + x;
+            blocks[c] = at(x, y);
+            blocks[ncells + c] = at(x, y) | at(x + 1, y);
+            blocks[2 * ncells + c] = at(x, y) | at(x, y + 1);
+            blocks[3 * ncells + c] = at(x, y) | at(x + 1, y) | at(x, y + 1) | at(x + 1, y + 1);
+        }
+    }
     def.static_cell_types = types;
+    def.static_blocks = blocks;
     let bs = def.block_size.max(1) as usize;
     def.col_of = (0..def.grid.0 * bs).map(|x| (x / bs) as u16).collect();
     def.row_of = (0..def.grid.1 * bs).map(|y| (y / bs) as u16).collect();

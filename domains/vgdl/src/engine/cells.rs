@@ -39,15 +39,16 @@ pub(super) fn static_mask_of(def: &GameDef, r: Rect) -> u64 {
         return u64::MAX;
     };
     let w = def.grid.0;
-    let at = |x: usize, y: usize| masks.get(y * w + x).copied().unwrap_or(u64::MAX);
-    // A sprite no larger than a cell covers at most 2 x 2 cells, which its four corners name; the loop is
-    // for larger rectangles.
-    let mut m = at(x0, y0) | at(x1, y0) | at(x0, y1) | at(x1, y1);
-    if x1 - x0 > 1 || y1 - y0 > 1 {
-        for cy in y0..=y1 {
-            for cx in x0..=x1 {
-                m |= at(cx, cy);
-            }
+    let (dx, dy) = (x1 - x0, y1 - y0);
+    // A sprite no larger than a cell covers at most 2 x 2 cells: one block mask. The loop is for larger
+    // rectangles.
+    if dx <= 1 && dy <= 1 {
+        return def.static_blocks.get((dx + 2 * dy) * masks.len() + y0 * w + x0).copied().unwrap_or(u64::MAX);
+    }
+    let mut m = 0;
+    for cy in y0..=y1 {
+        for cx in x0..=x1 {
+            m |= masks.get(cy * w + cx).copied().unwrap_or(u64::MAX);
         }
     }
     m
