@@ -245,6 +245,25 @@ impl SpriteClass {
         }
     }
 
+    /// Whether the class's update is `VGDLSprite.update` alone: passive movement, then the time-to-live
+    /// countdown (the classes `engine::npc::update_sprite` sends to `base_update`).
+    pub fn updates_base_only(self) -> bool {
+        use SpriteClass::*;
+        matches!(
+            self,
+            Immovable
+                | Passive
+                | SpriteProducer
+                | Door
+                | Resource
+                | ResourcePack
+                | Conveyor
+                | Missile
+                | ErraticMissile
+                | Portal
+        )
+    }
+
     /// Whether the class is an avatar (a GVGAI `MovingAvatar` subclass).
     pub fn is_avatar(self) -> bool {
         use SpriteClass::*;

@@ -155,6 +155,9 @@ pub struct TypeDef {
     pub props: Props,
     /// Whether the type never moves and never updates, so the tick loop can skip it.
     pub inert: bool,
+    /// Whether the class's update is `VGDLSprite.update` alone (passive movement, then the time-to-live
+    /// countdown) under grid physics, so the tick loop runs it with the type's properties read once.
+    pub base_update_only: bool,
     /// A freshly created sprite of this type (position and id filled in on creation).
     pub template: Sprite,
     /// Parameters the class does not have: GVGAI logs each when it creates the type's first sprite.

@@ -1,4 +1,5 @@
-//! Which types never change, so that their level sprites can live in the definition instead of the state.
+//! Which types never change, so that their level sprites can live in the definition instead of the state,
+//! and which update by `VGDLSprite.update` alone, so that the tick loop runs them in a tight loop.
 
 use crate::classes::SpriteClass;
 use crate::def::GameDef;
@@ -50,5 +51,6 @@ pub(super) fn mark_inert(def: &mut GameDef, rules: &Rules) {
                 Some(SpriteClass::Immovable | SpriteClass::Door | SpriteClass::Portal | SpriteClass::Conveyor)
             )
             && td.props.is_static;
+        td.base_update_only = !continuous && !td.props.cont.on && td.class.is_some_and(|c| c.updates_base_only());
     }
 }

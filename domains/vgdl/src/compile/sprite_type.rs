@@ -113,6 +113,7 @@ pub(super) fn build_type(
         invisible: read.invisible,
         props,
         inert: false,
+        base_update_only: false,
         template: tpl,
         unknown_params: 0,
     })
@@ -382,6 +383,7 @@ fn parent_only(node: Node) -> TypeDef {
         invisible: false,
         props: default_props(SpriteClass::Immovable),
         inert: false,
+        base_update_only: false,
         template: Sprite::default(),
         unknown_params: 0,
     }

@@ -86,6 +86,10 @@ fn cycle(def: &GameDef, rules: &Rules, st: &mut State, action: u32, rng: &mut dy
         if td.inert || td.class.is_some_and(|c| c.is_avatar()) {
             continue;
         }
+        if td.base_update_only {
+            npc::base_updates(def, st, t);
+            continue;
+        }
         let mut k = 0;
         while k < st.type_len(t) {
             let i = st.type_nth(t, k);

@@ -5,9 +5,10 @@ use rand::RngCore;
 use super::Scratch;
 use super::chase::distance;
 use crate::classes::SpriteClass;
+use crate::contphysics;
 use crate::def::GameDef;
 use crate::java_random::JavaDraws;
-use crate::physics::{active_movement, base_update, update_passive};
+use crate::physics::{active_movement, base_update, pre_movement, update_passive};
 use crate::state::{Sprite, State};
 use crate::values::Dir;
 use crate::world::{add_sprite, class_of, group_into, group_len, kill, props, rect};
@@ -180,6 +181,43 @@ fn spawn_point_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCo
     let s = &st.sprites[i as usize];
     if p.total > 0 && s.counter >= p.total {
         kill(def, st, i, false);
+    }
+}
+
+/// The sprite loop of a type whose [`TypeDef::base_update_only`](crate::def::TypeDef::base_update_only) is set: what `update_sprite` does for each
+/// sprite, with the type's properties read once instead of once per sprite and step (missiles and clouds are
+/// most of the sprites of the busy games). Nothing here creates a sprite, and none of these classes is an
+/// avatar, so the list does not change and a sprite whose time is up is marked killed as `kill` would.
+pub(super) fn base_updates(def: &GameDef, st: &mut State, t: u16) {
+    let p = &def.types[t as usize].props;
+    let passive = !p.is_static && !p.only_active;
+    let block = def.block_size as f64;
+    let State { sprites, order, type_off, any_killed, .. } = st;
+    for &i in &order[type_off[t as usize] as usize..type_off[t as usize + 1] as usize] {
+        let s = &mut sprites[i as usize];
+        if s.has(Sprite::DISABLED) {
+            continue;
+        }
+        pre_movement(s);
+        if passive {
+            if s.has(Sprite::FIRST_TICK) {
+                s.set(Sprite::FIRST_TICK, false);
+            } else if p.is_oriented {
+                let speed = if s.speed == -1.0 { 1.0 } else { s.speed };
+                if speed != 0.0 {
+                    let ori = s.ori;
+                    contphysics::update_pos(p, s, ori, (speed * block) as i32);
+                }
+            }
+        }
+        if s.ttl > -1 {
+            if s.ttl > 0 {
+                s.ttl -= 1;
+            } else {
+                s.set(Sprite::KILLED, true);
+                *any_killed = true;
+            }
+        }
     }
 }
 
