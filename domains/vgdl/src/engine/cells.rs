@@ -29,8 +29,30 @@ pub(super) fn clamped_cells(def: &GameDef, r: Rect) -> Option<(usize, usize, usi
 /// [`type_bit`]`(t)` is set. Static sprites never move and the level's bits only lose sprites to kills, so
 /// the definition's masks stay a superset for the whole episode. Each end of the rectangle is clamped into
 /// the level on its own, so a sprite outside it is tested against the border cells nearest it.
-#[inline]
+#[inline(always)]
 pub(super) fn static_mask_of(def: &GameDef, r: Rect) -> u64 {
+    // The common case, inline: a rectangle inside the level (its ends index the pixel tables) and no larger
+    // than a cell, so its cells are one of the 1x1 to 2x2 blocks.
+    let (x, y, w, h) = r;
+    if x >= 0 && y >= 0 && w > 0 && h > 0 {
+        let (cols, rows) = (&def.col_of, &def.row_of);
+        if let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) =
+            (cols.get(x as usize), cols.get((x + w - 1) as usize), rows.get(y as usize), rows.get((y + h - 1) as usize))
+        {
+            let (dx, dy) = (usize::from(x1 - x0), usize::from(y1 - y0));
+            if dx <= 1 && dy <= 1 {
+                let cells = def.static_cell_types.len();
+                let k = (dx + 2 * dy) * cells + usize::from(y0) * def.grid.0 + usize::from(x0);
+                return def.static_blocks.get(k).copied().unwrap_or(u64::MAX);
+            }
+        }
+    }
+    static_mask_general(def, r)
+}
+
+/// [`static_mask_of`] for any rectangle: empty, partly or wholly outside the level, or larger than a cell.
+#[inline(never)]
+fn static_mask_general(def: &GameDef, r: Rect) -> u64 {
     if r.2 <= 0 || r.3 <= 0 {
         return 0;
     }
