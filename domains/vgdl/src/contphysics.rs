@@ -12,6 +12,7 @@ const POS_LIMIT: i64 = 1 << 30;
 
 /// `VGDLSprite._updatePos`, which both physics use: a cooldown-gated translation by `speed_px` pixels (the
 /// sprite's own speed if 0) along `dir`, each component truncated.
+#[inline]
 pub(crate) fn update_pos(p: &Props, s: &mut Sprite, dir: Dir, speed_px: i32) -> bool {
     let mut speed = speed_px;
     if speed == 0 {
