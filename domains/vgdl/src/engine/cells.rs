@@ -103,7 +103,7 @@ impl MaskCache {
     }
 
     /// [`static_mask_of`] for moving sprite slot `slot` at rectangle `r`.
-    #[inline]
+    #[inline(always)]
     pub(super) fn mask(&mut self, def: &GameDef, slot: usize, r: Rect) -> u64 {
         if let Some(e) = self.entries.get(slot) {
             if e.0 == r {
