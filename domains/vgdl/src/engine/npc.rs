@@ -6,7 +6,7 @@ use super::Scratch;
 use super::chase::distance;
 use crate::classes::SpriteClass;
 use crate::contphysics;
-use crate::def::GameDef;
+use crate::def::{GameDef, Props};
 use crate::java_random::JavaDraws;
 use crate::physics::{active_movement, base_update, pre_movement, update_passive};
 use crate::state::{Sprite, State};
@@ -177,7 +177,11 @@ fn spawn_point_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCo
             }
         }
     }
-    base_update(def, st, i);
+    if p.cont.on {
+        base_update(def, st, i);
+    } else if base_step(p, !p.is_static && !p.only_active, def.block_size as f64, &mut st.sprites[i as usize]) {
+        kill(def, st, i, false);
+    }
     let s = &st.sprites[i as usize];
     if p.total > 0 && s.counter >= p.total {
         kill(def, st, i, false);
@@ -199,26 +203,37 @@ pub(super) fn base_updates(def: &GameDef, st: &mut State, t: u16) {
             continue;
         }
         pre_movement(s);
-        if passive {
-            if s.has(Sprite::FIRST_TICK) {
-                s.set(Sprite::FIRST_TICK, false);
-            } else if p.is_oriented {
-                let speed = if s.speed == -1.0 { 1.0 } else { s.speed };
-                if speed != 0.0 {
-                    let ori = s.ori;
-                    contphysics::update_pos(p, s, ori, (speed * block) as i32);
-                }
-            }
+        if base_step(p, passive, block, s) {
+            s.set(Sprite::KILLED, true);
+            *any_killed = true;
         }
-        if s.ttl > -1 {
-            if s.ttl > 0 {
-                s.ttl -= 1;
-            } else {
-                s.set(Sprite::KILLED, true);
-                *any_killed = true;
+    }
+}
+
+/// `VGDLSprite.update` (`physics::base_update`) for a grid-physics sprite whose type's properties are `p`
+/// (`passive`: neither static nor only active; `block`: the block size): the passive move along its
+/// orientation, then the time-to-live countdown. Returns whether its time is up (the caller kills it).
+#[inline(always)]
+fn base_step(p: &Props, passive: bool, block: f64, s: &mut Sprite) -> bool {
+    if passive {
+        if s.has(Sprite::FIRST_TICK) {
+            s.set(Sprite::FIRST_TICK, false);
+        } else if p.is_oriented {
+            let speed = if s.speed == -1.0 { 1.0 } else { s.speed };
+            if speed != 0.0 {
+                let ori = s.ori;
+                contphysics::update_pos(p, s, ori, (speed * block) as i32);
             }
         }
     }
+    if s.ttl > -1 {
+        if s.ttl > 0 {
+            s.ttl -= 1;
+        } else {
+            return true;
+        }
+    }
+    false
 }
 
 #[inline(always)]
