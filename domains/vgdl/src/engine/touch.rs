@@ -131,6 +131,7 @@ impl Touch {
     }
 
     /// Builds the masks for the state as pair effects start. `keys` is scratch space for the sweeps.
+    #[inline(never)]
     fn build(&mut self, def: &GameDef, st: &State, masks: &mut MaskCache, keys: &mut Vec<u64>) {
         let n = st.sprites.len();
         self.bits.clear();
