@@ -155,13 +155,26 @@ pub struct TypeDef {
     pub props: Props,
     /// Whether the type never moves and never updates, so the tick loop can skip it.
     pub inert: bool,
-    /// Whether the class's update is `VGDLSprite.update` alone (passive movement, then the time-to-live
-    /// countdown) under grid physics, so the tick loop runs it with the type's properties read once.
-    pub base_update_only: bool,
+    /// How the tick loop updates the type's sprites: a loop of its own for the commonest grid-physics
+    /// classes, with the type's properties read once, or the general per-sprite dispatch.
+    pub sprite_loop: SpriteLoop,
     /// A freshly created sprite of this type (position and id filled in on creation).
     pub template: Sprite,
     /// Parameters the class does not have: GVGAI logs each when it creates the type's first sprite.
     pub unknown_params: u16,
+}
+
+/// Which loop the tick runs over a type's sprites ([`TypeDef::sprite_loop`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SpriteLoop {
+    /// Each sprite through the class dispatch.
+    #[default]
+    General,
+    /// A grid-physics class whose update is `VGDLSprite.update` alone (passive movement, then the
+    /// time-to-live countdown): Immovable, Missile, Resource and the like.
+    Passive,
+    /// A grid-physics RandomNPC or RandomInertial: passive movement, then a random active move.
+    Random,
 }
 
 /// A termination condition.

@@ -4,7 +4,7 @@
 
 use crate::actions;
 use crate::contphysics;
-use crate::def::GameDef;
+use crate::def::{GameDef, Props};
 use crate::state::{Sprite, State};
 use crate::values::Dir;
 use crate::world::{kill, props};
@@ -27,6 +27,12 @@ pub(crate) fn active_movement(def: &GameDef, s: &mut Sprite, dir: Dir, speed: f6
     if p.cont.on {
         return if contphysics::active_movement(p, s, dir, speed) { Movement::Move } else { Movement::Still };
     }
+    grid_active_move(p, def.block_size, s, dir, speed)
+}
+
+/// GridPhysics' active movement of a sprite whose type's properties are `p` (`block`: the block size).
+#[inline(always)]
+pub(crate) fn grid_active_move(p: &Props, block: i32, s: &mut Sprite, dir: Dir, speed: f64) -> Movement {
     if p.stationary {
         return Movement::Still;
     }
@@ -39,7 +45,7 @@ pub(crate) fn active_movement(def: &GameDef, s: &mut Sprite, dir: Dir, speed: f6
             s.ori = dir;
             return Movement::Rotate;
         }
-        if update_pos(def, s, dir, (speed * def.block_size as f64) as i32) {
+        if contphysics::update_pos(p, s, dir, (speed * block as f64) as i32) {
             return Movement::Move;
         }
     }
@@ -56,10 +62,17 @@ pub(crate) fn passive_movement(def: &GameDef, s: &mut Sprite) {
         contphysics::passive_movement(p, s);
         return;
     }
+    grid_passive_move(p, def.block_size, s);
+}
+
+/// GridPhysics' passive movement (after the first tick) of a sprite whose type's properties are `p`: along
+/// its orientation at its speed (1 if unset).
+#[inline(always)]
+pub(crate) fn grid_passive_move(p: &Props, block: i32, s: &mut Sprite) {
     let speed = if s.speed == -1.0 { 1.0 } else { s.speed };
     if speed != 0.0 && p.is_oriented {
         let ori = s.ori;
-        update_pos(def, s, ori, (speed * def.block_size as f64) as i32);
+        contphysics::update_pos(p, s, ori, (speed * block as f64) as i32);
     }
 }
 

@@ -2,7 +2,7 @@
 //! and which update by `VGDLSprite.update` alone, so that the tick loop runs them in a tight loop.
 
 use crate::classes::SpriteClass;
-use crate::def::GameDef;
+use crate::def::{GameDef, SpriteLoop};
 use crate::effects::Rules;
 
 /// Marks types whose sprites provably never change: static classes with no timer whose sprites no effect
@@ -51,6 +51,11 @@ pub(super) fn mark_inert(def: &mut GameDef, rules: &Rules) {
                 Some(SpriteClass::Immovable | SpriteClass::Door | SpriteClass::Portal | SpriteClass::Conveyor)
             )
             && td.props.is_static;
-        td.base_update_only = !continuous && !td.props.cont.on && td.class.is_some_and(|c| c.updates_base_only());
+        td.sprite_loop = match td.class {
+            _ if continuous || td.props.cont.on => SpriteLoop::General,
+            Some(c) if c.updates_base_only() => SpriteLoop::Passive,
+            Some(SpriteClass::RandomNPC | SpriteClass::RandomInertial) => SpriteLoop::Random,
+            _ => SpriteLoop::General,
+        };
     }
 }

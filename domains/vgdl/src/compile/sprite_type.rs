@@ -5,7 +5,7 @@ use super::registry::{Node, Registry, WALL};
 use super::{Diag, located, supported_list};
 use crate::ast::Param;
 use crate::classes::{COMMON_PARAMS, SpriteClass};
-use crate::def::{ContProps, Props, TypeDef};
+use crate::def::{ContProps, Props, SpriteLoop, TypeDef};
 use crate::error::VgdlError;
 use crate::state::Sprite;
 use crate::values::{Dir, ValueReader, color_by_name};
@@ -113,7 +113,7 @@ pub(super) fn build_type(
         invisible: read.invisible,
         props,
         inert: false,
-        base_update_only: false,
+        sprite_loop: SpriteLoop::General,
         template: tpl,
         unknown_params: 0,
     })
@@ -383,7 +383,7 @@ fn parent_only(node: Node) -> TypeDef {
         invisible: false,
         props: default_props(SpriteClass::Immovable),
         inert: false,
-        base_update_only: false,
+        sprite_loop: SpriteLoop::General,
         template: Sprite::default(),
         unknown_params: 0,
     }

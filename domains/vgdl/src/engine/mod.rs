@@ -24,7 +24,7 @@ pub(crate) use build::{initial_state, split_statics};
 pub(crate) use touch::{TouchPlan, plan as plan_touch};
 
 use crate::actions;
-use crate::def::{GameDef, MAX_TIMESTEPS};
+use crate::def::{GameDef, MAX_TIMESTEPS, SpriteLoop};
 use crate::effects::Rules;
 use crate::physics::pre_movement;
 use crate::state::{NONE, Sprite, State, Winner};
@@ -86,9 +86,16 @@ fn cycle(def: &GameDef, rules: &Rules, st: &mut State, action: u32, rng: &mut dy
         if td.inert || td.class.is_some_and(|c| c.is_avatar()) {
             continue;
         }
-        if td.base_update_only {
-            npc::base_updates(def, st, t);
-            continue;
+        match td.sprite_loop {
+            SpriteLoop::Passive => {
+                npc::base_updates(def, st, t);
+                continue;
+            }
+            SpriteLoop::Random => {
+                npc::random_updates(def, st, t, rng);
+                continue;
+            }
+            SpriteLoop::General => {}
         }
         let mut k = 0;
         while k < st.type_len(t) {

@@ -5,16 +5,20 @@ use rand::RngCore;
 use super::Scratch;
 use super::chase::distance;
 use crate::classes::SpriteClass;
-use crate::contphysics;
 use crate::def::{GameDef, Props};
 use crate::java_random::JavaDraws;
-use crate::physics::{active_movement, base_update, pre_movement, update_passive};
+use crate::physics::{active_movement, base_update, grid_active_move, grid_passive_move, pre_movement, update_passive};
 use crate::state::{Sprite, State};
 use crate::values::Dir;
 use crate::world::{add_sprite, class_of, group_into, group_len, kill, props, rect};
 
 fn random_move(def: &GameDef, s: &mut Sprite, rng: &mut dyn RngCore) -> Dir {
-    let cons = props(def, s).cons;
+    random_dir(props(def, s).cons, s, rng)
+}
+
+/// RandomNPC's move: the previous one while it has made fewer than `cons` in a row, else a new random one.
+#[inline(always)]
+fn random_dir(cons: i32, s: &mut Sprite, rng: &mut dyn RngCore) -> Dir {
     if s.counter < cons {
         s.counter += 1;
         s.prev
@@ -179,7 +183,7 @@ fn spawn_point_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCo
     }
     if p.cont.on {
         base_update(def, st, i);
-    } else if base_step(p, !p.is_static && !p.only_active, def.block_size as f64, &mut st.sprites[i as usize]) {
+    } else if base_step(p, !p.is_static && !p.only_active, def.block_size, &mut st.sprites[i as usize]) {
         kill(def, st, i, false);
     }
     let s = &st.sprites[i as usize];
@@ -188,14 +192,14 @@ fn spawn_point_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCo
     }
 }
 
-/// The sprite loop of a type whose [`TypeDef::base_update_only`](crate::def::TypeDef::base_update_only) is set: what `update_sprite` does for each
+/// The sprite loop of a [`SpriteLoop::Passive`](crate::def::SpriteLoop::Passive) type: what `update_sprite` does for each
 /// sprite, with the type's properties read once instead of once per sprite and step (missiles and clouds are
 /// most of the sprites of the busy games). Nothing here creates a sprite, and none of these classes is an
 /// avatar, so the list does not change and a sprite whose time is up is marked killed as `kill` would.
 pub(super) fn base_updates(def: &GameDef, st: &mut State, t: u16) {
     let p = &def.types[t as usize].props;
     let passive = !p.is_static && !p.only_active;
-    let block = def.block_size as f64;
+    let block = def.block_size;
     let State { sprites, order, type_off, any_killed, .. } = st;
     for &i in &order[type_off[t as usize] as usize..type_off[t as usize + 1] as usize] {
         let s = &mut sprites[i as usize];
@@ -210,22 +214,46 @@ pub(super) fn base_updates(def: &GameDef, st: &mut State, t: u16) {
     }
 }
 
+/// `physics::update_passive` for a grid-physics sprite whose type's properties are `p` (`passive`: neither
+/// static nor only active).
+#[inline(always)]
+fn passive_step(p: &Props, passive: bool, block: i32, s: &mut Sprite) {
+    if passive {
+        if s.has(Sprite::FIRST_TICK) {
+            s.set(Sprite::FIRST_TICK, false);
+        } else {
+            grid_passive_move(p, block, s);
+        }
+    }
+}
+
+/// The sprite loop of a grid-physics RandomNPC or RandomInertial type ([`SpriteLoop::Random`](crate::def::SpriteLoop::Random)): for each
+/// sprite, what `update_sprite` does (passive movement, then a random active move), with the type's
+/// properties read once. Nothing here creates or kills a sprite, so the list does not change.
+pub(super) fn random_updates(def: &GameDef, st: &mut State, t: u16, rng: &mut dyn RngCore) {
+    let p = &def.types[t as usize].props;
+    let passive = !p.is_static && !p.only_active;
+    let block = def.block_size;
+    let State { sprites, order, type_off, .. } = st;
+    for &i in &order[type_off[t as usize] as usize..type_off[t as usize + 1] as usize] {
+        let s = &mut sprites[i as usize];
+        if s.has(Sprite::DISABLED) {
+            continue;
+        }
+        pre_movement(s);
+        passive_step(p, passive, block, s);
+        let d = random_dir(p.cons, s, rng);
+        let speed = s.speed;
+        grid_active_move(p, block, s, d, speed);
+    }
+}
+
 /// `VGDLSprite.update` (`physics::base_update`) for a grid-physics sprite whose type's properties are `p`
 /// (`passive`: neither static nor only active; `block`: the block size): the passive move along its
 /// orientation, then the time-to-live countdown. Returns whether its time is up (the caller kills it).
 #[inline(always)]
-fn base_step(p: &Props, passive: bool, block: f64, s: &mut Sprite) -> bool {
-    if passive {
-        if s.has(Sprite::FIRST_TICK) {
-            s.set(Sprite::FIRST_TICK, false);
-        } else if p.is_oriented {
-            let speed = if s.speed == -1.0 { 1.0 } else { s.speed };
-            if speed != 0.0 {
-                let ori = s.ori;
-                contphysics::update_pos(p, s, ori, (speed * block) as i32);
-            }
-        }
-    }
+fn base_step(p: &Props, passive: bool, block: i32, s: &mut Sprite) -> bool {
+    passive_step(p, passive, block, s);
     if s.ttl > -1 {
         if s.ttl > 0 {
             s.ttl -= 1;
