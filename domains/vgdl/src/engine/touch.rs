@@ -14,7 +14,7 @@ use super::cells::{MaskCache, type_bit};
 use crate::def::GameDef;
 use crate::effects::Rules;
 use crate::state::{NONE, STATIC, State};
-use crate::world::{rect, rects_intersect};
+use crate::world::rects_intersect;
 
 /// Beyond this many changed or created sprites in a tick, the masks are given up for the rest of it
 /// (each refresh searches the sprite's partners, dearer than the old search when effects are many).
@@ -144,7 +144,7 @@ impl Touch {
         let plan = &def.touch;
         for &t in &plan.masked {
             for &i in st.of_type(t) {
-                self.bits[i as usize] = masks.mask(def, i as usize, rect(def, st, i));
+                self.bits[i as usize] = masks.mask(def, i as usize, moving_rect(st, i));
             }
         }
         // Only types with moving sprites now, each pair once (from its lower type).
@@ -166,18 +166,18 @@ impl Touch {
                     bits[j as usize] |= ba;
                 };
                 if ta == tb {
-                    self_pairs(def, st, la, keys, &mut hit);
+                    self_pairs(st, la, keys, &mut hit);
                 } else if la.len() * lb.len() <= DIRECT_MAX {
                     for &i in la {
-                        let r = rect(def, st, i);
+                        let r = moving_rect(st, i);
                         for &j in lb {
-                            if rects_intersect(r, rect(def, st, j)) {
+                            if rects_intersect(r, moving_rect(st, j)) {
                                 hit(i, j);
                             }
                         }
                     }
                 } else {
-                    cross_pairs(def, st, la, lb, keys, &mut hit);
+                    cross_pairs(st, la, lb, keys, &mut hit);
                 }
             }
         }
@@ -256,7 +256,7 @@ impl Touch {
         let bd = type_bit(td);
         for &p in &plan.partners[td as usize] {
             for &j in st.of_type(p) {
-                if j != d && rects_intersect(r, rect(def, st, j)) {
+                if j != d && rects_intersect(r, moving_rect(st, j)) {
                     m |= type_bit(p);
                     if let Some(bj) = self.bits.get_mut(j as usize) {
                         *bj |= bd;
@@ -294,13 +294,20 @@ fn key_x(k: u64) -> i32 {
     ((k >> 32) as u32 ^ 0x8000_0000) as i32
 }
 
+/// The rectangle of moving sprite `i` (an index into the state's sprites, from its per-type lists).
+#[inline(always)]
+fn moving_rect(st: &State, i: u32) -> (i32, i32, i32, i32) {
+    let s = &st.sprites[i as usize];
+    (s.x, s.y, s.w, s.h)
+}
+
 /// Every overlapping pair of distinct sprites in one list.
-fn self_pairs(def: &GameDef, st: &State, l: &[u32], keys: &mut Vec<u64>, hit: &mut impl FnMut(u32, u32)) {
+fn self_pairs(st: &State, l: &[u32], keys: &mut Vec<u64>, hit: &mut impl FnMut(u32, u32)) {
     if l.len() <= 12 {
         for (p, &i) in l.iter().enumerate() {
-            let r = rect(def, st, i);
+            let r = moving_rect(st, i);
             for &j in &l[p + 1..] {
-                if rects_intersect(r, rect(def, st, j)) {
+                if rects_intersect(r, moving_rect(st, j)) {
                     hit(i, j);
                 }
             }
@@ -308,18 +315,18 @@ fn self_pairs(def: &GameDef, st: &State, l: &[u32], keys: &mut Vec<u64>, hit: &m
         return;
     }
     keys.clear();
-    keys.extend(l.iter().enumerate().map(|(p, &i)| key(rect(def, st, i).0, p)));
+    keys.extend(l.iter().enumerate().map(|(p, &i)| key(moving_rect(st, i).0, p)));
     keys.sort_unstable();
     for (q, &k) in keys.iter().enumerate() {
         let i = l[k as u32 as usize];
-        let r = rect(def, st, i);
+        let r = moving_rect(st, i);
         // Sorted by x: a later sprite overlaps only while its left edge is left of this one's right edge.
         for &k2 in &keys[q + 1..] {
             if key_x(k2) >= r.0 + r.2 {
                 break;
             }
             let j = l[k2 as u32 as usize];
-            if rects_intersect(r, rect(def, st, j)) {
+            if rects_intersect(r, moving_rect(st, j)) {
                 hit(i, j);
             }
         }
@@ -327,24 +334,24 @@ fn self_pairs(def: &GameDef, st: &State, l: &[u32], keys: &mut Vec<u64>, hit: &m
 }
 
 /// Every overlapping pair of a sprite of `la` and one of `lb` (distinct lists of distinct types).
-fn cross_pairs(def: &GameDef, st: &State, la: &[u32], lb: &[u32], keys: &mut Vec<u64>, hit: &mut impl FnMut(u32, u32)) {
+fn cross_pairs(st: &State, la: &[u32], lb: &[u32], keys: &mut Vec<u64>, hit: &mut impl FnMut(u32, u32)) {
     keys.clear();
     let mut max_w = 0;
     for (p, &j) in lb.iter().enumerate() {
-        let r = rect(def, st, j);
+        let r = moving_rect(st, j);
         max_w = max_w.max(r.2);
         keys.push(key(r.0, p));
     }
     keys.sort_unstable();
     for &i in la {
-        let r = rect(def, st, i);
+        let r = moving_rect(st, i);
         let lo = keys.partition_point(|&k| key_x(k) <= r.0 - max_w);
         for &k in &keys[lo..] {
             if key_x(k) >= r.0 + r.2 {
                 break;
             }
             let j = lb[k as u32 as usize];
-            if rects_intersect(r, rect(def, st, j)) {
+            if rects_intersect(r, moving_rect(st, j)) {
                 hit(i, j);
             }
         }
