@@ -96,6 +96,21 @@ pub(crate) fn group_into(def: &GameDef, st: &State, t: u16, out: &mut Vec<u32>) 
     out.extend_from_slice(st.of_type(t));
 }
 
+/// Calls `f` on each sprite of type `t`'s own group, in [`group_into`]'s order, without collecting them.
+#[inline(always)]
+pub(crate) fn for_each_in_group(def: &GameDef, st: &State, t: u16, mut f: impl FnMut(u32)) {
+    if st.static_live[t as usize] > 0 {
+        for k in def.static_off[t as usize]..def.static_off[t as usize + 1] {
+            if st.static_is_alive(k as usize) {
+                f(STATIC | k);
+            }
+        }
+    }
+    for &i in st.of_type(t) {
+        f(i);
+    }
+}
+
 /// The size of type `t`'s own group.
 #[inline]
 pub(crate) fn group_len(st: &State, t: u16) -> usize {

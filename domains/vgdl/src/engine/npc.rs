@@ -10,7 +10,7 @@ use crate::java_random::JavaDraws;
 use crate::physics::{active_movement, base_update, grid_active_move, grid_passive_move, pre_movement, update_passive};
 use crate::state::{Sprite, State};
 use crate::values::Dir;
-use crate::world::{add_sprite, class_of, group_into, group_len, kill, props, rect};
+use crate::world::{add_sprite, class_of, for_each_in_group, group_into, group_len, kill, props, rect};
 
 fn random_move(def: &GameDef, s: &mut Sprite, rng: &mut dyn RngCore) -> Dir {
     random_dir(props(def, s).cons, s, rng)
@@ -47,27 +47,27 @@ fn chaser_update_in<const CONT: bool>(
     sc: &mut Scratch,
     los: bool,
 ) {
-    update_passive(def, &mut st.sprites[i as usize]);
-    let me = st.sprites[i as usize];
-    let p = props(def, &me);
+    let p = props(def, &st.sprites[i as usize]);
+    if CONT {
+        update_passive(def, &mut st.sprites[i as usize]);
+    } else {
+        passive_step(p, !p.is_static && !p.only_active, def.block_size, &mut st.sprites[i as usize]);
+    }
+    // The fields the search reads, not a copy of the whole sprite.
+    let me = {
+        let s = &st.sprites[i as usize];
+        Seer { x: s.x, y: s.y, prev: s.prev }
+    };
     let Some(target) = p.itype else { return };
     // closestTargets: the target type's own group, or its subtypes' groups when it is empty.
-    let Scratch { targets, group, dirs, .. } = sc;
+    let Scratch { targets, dirs, .. } = sc;
     targets.clear();
     let mut best = f64::MAX;
-    group.clear();
-    if group_len(st, target) > 0 {
-        group_into(def, st, target, group);
-    } else {
-        for &sub in &def.types[target as usize].subtypes {
-            group_into(def, st, sub, group);
-        }
-    }
-    for &j in group.iter() {
+    let mut visit = |j: u32| {
         let (x, y, _, _) = rect(def, st, j);
         if los && !can_see(&me, x, y) {
             // LOSChaser: only what lies straight ahead along its last random move (nothing before one).
-            continue;
+            return;
         }
         let d = distance(CONT, (me.x, me.y), (x, y));
         if d < best {
@@ -76,6 +76,13 @@ fn chaser_update_in<const CONT: bool>(
             targets.push(j);
         } else if d == best {
             targets.push(j);
+        }
+    };
+    if group_len(st, target) > 0 {
+        for_each_in_group(def, st, target, &mut visit);
+    } else {
+        for &sub in &def.types[target as usize].subtypes {
+            for_each_in_group(def, st, sub, &mut visit);
         }
     }
     dirs.clear();
@@ -96,11 +103,22 @@ fn chaser_update_in<const CONT: bool>(
     let act =
         if dirs.is_empty() { random_move(def, s, rng) } else { dirs[rng.java_next_int(dirs.len() as i32) as usize] };
     let speed = s.speed;
-    active_movement(def, s, act, speed);
+    if CONT {
+        active_movement(def, s, act, speed);
+    } else {
+        grid_active_move(p, def.block_size, s, act, speed);
+    }
+}
+
+/// What a chaser's search reads of it: its position and its last random move (LOSChaser's `canSee`).
+struct Seer {
+    x: i32,
+    y: i32,
+    prev: Dir,
 }
 
 /// LOSChaser's `canSee`: the target is on its row or column, on the side of its last random move.
-fn can_see(me: &Sprite, x: i32, y: i32) -> bool {
+fn can_see(me: &Seer, x: i32, y: i32) -> bool {
     let d = me.prev;
     if d == Dir::DOWN {
         x == me.x && y >= me.y
