@@ -106,7 +106,8 @@ impl MaskCache {
     #[inline(always)]
     pub(super) fn mask(&mut self, def: &GameDef, slot: usize, r: Rect) -> u64 {
         if let Some(e) = self.entries.get(slot) {
-            if e.0 == r {
+            // One test, not four: which coordinate of a moving sprite changed is unpredictable.
+            if (e.0.0 == r.0) & (e.0.1 == r.1) & (e.0.2 == r.2) & (e.0.3 == r.3) {
                 return e.1;
             }
         } else {

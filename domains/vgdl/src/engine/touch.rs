@@ -14,7 +14,6 @@ use super::cells::{MaskCache, type_bit};
 use crate::def::GameDef;
 use crate::effects::Rules;
 use crate::state::{NONE, STATIC, State};
-use crate::world::rects_intersect;
 
 /// Beyond this many changed or created sprites in a tick, the masks are given up for the rest of it
 /// (each refresh searches the sprite's partners, dearer than the old search when effects are many).
@@ -171,7 +170,7 @@ impl Touch {
                     for &i in la {
                         let r = moving_rect(st, i);
                         for &j in lb {
-                            if rects_intersect(r, moving_rect(st, j)) {
+                            if overlap(r, moving_rect(st, j)) {
                                 hit(i, j);
                             }
                         }
@@ -256,7 +255,7 @@ impl Touch {
         let bd = type_bit(td);
         for &p in &plan.partners[td as usize] {
             for &j in st.of_type(p) {
-                if j != d && rects_intersect(r, moving_rect(st, j)) {
+                if j != d && overlap(r, moving_rect(st, j)) {
                     m |= type_bit(p);
                     if let Some(bj) = self.bits.get_mut(j as usize) {
                         *bj |= bd;
@@ -301,13 +300,27 @@ fn moving_rect(st: &State, i: u32) -> (i32, i32, i32, i32) {
     (s.x, s.y, s.w, s.h)
 }
 
+/// `world::rects_intersect` without a branch per comparison: the sprites' positions make those branches
+/// unpredictable, and the masks test many pairs that do not overlap.
+#[inline(always)]
+fn overlap(a: (i32, i32, i32, i32), b: (i32, i32, i32, i32)) -> bool {
+    (a.2 > 0)
+        & (a.3 > 0)
+        & (b.2 > 0)
+        & (b.3 > 0)
+        & (a.0 < b.0 + b.2)
+        & (b.0 < a.0 + a.2)
+        & (a.1 < b.1 + b.3)
+        & (b.1 < a.1 + a.3)
+}
+
 /// Every overlapping pair of distinct sprites in one list.
 fn self_pairs(st: &State, l: &[u32], keys: &mut Vec<u64>, hit: &mut impl FnMut(u32, u32)) {
     if l.len() <= 12 {
         for (p, &i) in l.iter().enumerate() {
             let r = moving_rect(st, i);
             for &j in &l[p + 1..] {
-                if rects_intersect(r, moving_rect(st, j)) {
+                if overlap(r, moving_rect(st, j)) {
                     hit(i, j);
                 }
             }
@@ -326,7 +339,7 @@ fn self_pairs(st: &State, l: &[u32], keys: &mut Vec<u64>, hit: &mut impl FnMut(u
                 break;
             }
             let j = l[k2 as u32 as usize];
-            if rects_intersect(r, moving_rect(st, j)) {
+            if overlap(r, moving_rect(st, j)) {
                 hit(i, j);
             }
         }
@@ -351,7 +364,7 @@ fn cross_pairs(st: &State, la: &[u32], lb: &[u32], keys: &mut Vec<u64>, hit: &mu
                 break;
             }
             let j = lb[k as u32 as usize];
-            if rects_intersect(r, moving_rect(st, j)) {
+            if overlap(r, moving_rect(st, j)) {
                 hit(i, j);
             }
         }
