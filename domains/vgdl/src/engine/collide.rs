@@ -8,7 +8,7 @@ use rand::RngCore;
 
 use super::Scratch;
 use super::cells::{MaskCache, clamped_cells, static_mask_of, type_bit};
-use super::touch::Touch;
+use super::touch::{Touch, sweep_key, sweep_x};
 use crate::def::GameDef;
 use crate::effects::{Exec, Rules};
 use crate::state::{NONE, STATIC, Sprite, State};
@@ -22,19 +22,6 @@ const SWEEP_FIRST_MIN: usize = 8;
 
 /// `narrow_first` tests every first sprite directly against second lists of at most this many sprites.
 const NARROW_DIRECT_MAX: usize = 4;
-
-/// A sweep entry: x in the high half (offset so that the unsigned order is the signed one), the index in the
-/// low half. Sorting plain integers is several times cheaper than sorting pairs.
-#[inline]
-fn sweep_key(x: i32, index: u32) -> u64 {
-    (((x as u32) ^ 0x8000_0000) as u64) << 32 | index as u64
-}
-
-/// The x of a [`sweep_key`].
-#[inline]
-fn sweep_x(key: u64) -> i32 {
-    ((key >> 32) as u32 ^ 0x8000_0000) as i32
-}
 
 /// Runs effect `e` on (s1, s2) and adds its score.
 #[allow(clippy::too_many_arguments)]

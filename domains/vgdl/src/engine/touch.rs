@@ -282,15 +282,17 @@ fn shape(st: &State, i: u32) -> Shape {
     }
 }
 
-/// A sweep key: x (offset so that the unsigned order is the signed one) above the list position.
+/// A sweep entry: x in the high half (offset so that the unsigned order is the signed one), the index in the
+/// low half. Sorting plain integers is several times cheaper than sorting pairs.
 #[inline]
-fn key(x: i32, pos: usize) -> u64 {
-    (((x as u32) ^ 0x8000_0000) as u64) << 32 | pos as u64
+pub(super) fn sweep_key(x: i32, index: u32) -> u64 {
+    (((x as u32) ^ 0x8000_0000) as u64) << 32 | index as u64
 }
 
+/// The x of a [`sweep_key`].
 #[inline]
-fn key_x(k: u64) -> i32 {
-    ((k >> 32) as u32 ^ 0x8000_0000) as i32
+pub(super) fn sweep_x(key: u64) -> i32 {
+    ((key >> 32) as u32 ^ 0x8000_0000) as i32
 }
 
 /// The rectangle of moving sprite `i` (an index into the state's sprites, from its per-type lists).
@@ -328,14 +330,14 @@ fn self_pairs(st: &State, l: &[u32], keys: &mut Vec<u64>, hit: &mut impl FnMut(u
         return;
     }
     keys.clear();
-    keys.extend(l.iter().enumerate().map(|(p, &i)| key(moving_rect(st, i).0, p)));
+    keys.extend(l.iter().enumerate().map(|(p, &i)| sweep_key(moving_rect(st, i).0, p as u32)));
     keys.sort_unstable();
     for (q, &k) in keys.iter().enumerate() {
         let i = l[k as u32 as usize];
         let r = moving_rect(st, i);
         // Sorted by x: a later sprite overlaps only while its left edge is left of this one's right edge.
         for &k2 in &keys[q + 1..] {
-            if key_x(k2) >= r.0 + r.2 {
+            if sweep_x(k2) >= r.0 + r.2 {
                 break;
             }
             let j = l[k2 as u32 as usize];
@@ -353,14 +355,14 @@ fn cross_pairs(st: &State, la: &[u32], lb: &[u32], keys: &mut Vec<u64>, hit: &mu
     for (p, &j) in lb.iter().enumerate() {
         let r = moving_rect(st, j);
         max_w = max_w.max(r.2);
-        keys.push(key(r.0, p));
+        keys.push(sweep_key(r.0, p as u32));
     }
     keys.sort_unstable();
     for &i in la {
         let r = moving_rect(st, i);
-        let lo = keys.partition_point(|&k| key_x(k) <= r.0 - max_w);
+        let lo = keys.partition_point(|&k| sweep_x(k) <= r.0 - max_w);
         for &k in &keys[lo..] {
-            if key_x(k) >= r.0 + r.2 {
+            if sweep_x(k) >= r.0 + r.2 {
                 break;
             }
             let j = lb[k as u32 as usize];
