@@ -226,13 +226,6 @@ pub struct TermDef {
     pub limit: i32,
     /// Whether the player wins when it fires.
     pub win: bool,
-    /// For the counters (SpriteCounter, SpriteCounterMore, MultiSpriteCounter, StopCounter): the leaf and
-    /// inner types whose sprites the count sums, every subtype of each counted type in order (a type counted
-    /// twice is listed twice), without the avatar types, which are in `counted_avatars`: only an avatar is
-    /// ever disabled, so only their lists need a scan. Filled once the type tree is known.
-    pub counted: Vec<u16>,
-    /// The avatar types among the counted ones (see `counted`).
-    pub counted_avatars: Vec<u16>,
 }
 
 /// The compiled game and level: shared by every state, never mutated.

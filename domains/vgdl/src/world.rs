@@ -212,15 +212,16 @@ pub(crate) fn modify_resource(def: &GameDef, st: &mut State, i: u32, res: u16, d
     }
 }
 
-/// Live (not disabled) sprites of `t` and its subtypes, as GVGAI's SpriteCounter counts them.
+/// Live (not disabled) sprites of `t` and its subtypes, as GVGAI's SpriteCounter counts them. Only an
+/// avatar is ever disabled ([`kill`]), so the other types' sprites are counted by their list's length.
 pub(crate) fn live_count(def: &GameDef, st: &State, t: u16) -> i32 {
     let mut n = 0;
     for &sub in &def.types[t as usize].subtypes {
         n += st.static_live[sub as usize] as i32;
-        for &i in st.of_type(sub) {
-            if !st.sprites[i as usize].has(Sprite::DISABLED) {
-                n += 1;
-            }
+        if def.types[sub as usize].class.is_some_and(|c| c.is_avatar()) {
+            n += st.of_type(sub).iter().filter(|&&i| !st.sprites[i as usize].has(Sprite::DISABLED)).count() as i32;
+        } else {
+            n += st.type_len(sub) as i32;
         }
     }
     n

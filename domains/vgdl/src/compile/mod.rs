@@ -189,7 +189,6 @@ pub(crate) fn compile(ast: &GameAst, level: &LevelText, diag: &mut Diag) -> Resu
         continuous,
     };
     inert::mark_inert(&mut def, &rules);
-    terms::plan_counts(&mut def);
     Ok((def, rules))
 }
 

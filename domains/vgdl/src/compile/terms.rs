@@ -2,7 +2,7 @@
 
 use super::{Diag, located};
 use crate::ast::Param;
-use crate::def::{GameDef, TermDef, TermKind};
+use crate::def::{TermDef, TermKind};
 use crate::error::VgdlError;
 use crate::values::ValueReader;
 
@@ -79,28 +79,5 @@ pub(super) fn compile_termination(
         "StopCounter" => TermKind::StopCounter { itypes: stypes[1..].iter().flatten().copied().collect(), min },
         other => return Err(located(vr.file, t.pos, format!("termination `{other}` is not supported"))),
     };
-    Ok(TermDef { kind, limit, win, counted: Vec::new(), counted_avatars: Vec::new() })
-}
-
-/// Fills each counter termination's `counted` and `counted_avatars` from the type tree.
-pub(super) fn plan_counts(def: &mut GameDef) {
-    for i in 0..def.terminations.len() {
-        let itypes: Vec<u16> = match &def.terminations[i].kind {
-            TermKind::SpriteCounter { itype } | TermKind::SpriteCounterMore { itype } => vec![*itype],
-            TermKind::MultiSpriteCounter { itypes, .. } | TermKind::StopCounter { itypes, .. } => itypes.clone(),
-            TermKind::MultiSpriteCounterSubTypes { .. } | TermKind::Timeout => continue,
-        };
-        let (mut counted, mut avatars) = (Vec::new(), Vec::new());
-        for t in itypes {
-            for &sub in &def.types[t as usize].subtypes {
-                if def.types[sub as usize].class.is_some_and(|c| c.is_avatar()) {
-                    avatars.push(sub);
-                } else {
-                    counted.push(sub);
-                }
-            }
-        }
-        def.terminations[i].counted = counted;
-        def.terminations[i].counted_avatars = avatars;
-    }
+    Ok(TermDef { kind, limit, win })
 }

@@ -7,8 +7,8 @@
 //! (here: this state's last check), and a new game starts with the previous game's value (here: true, as in
 //! a fresh JVM). Counters listed after their StopCounter are exact in any case.
 
-use crate::def::{GameDef, TermDef, TermKind};
-use crate::state::{NONE, Sprite, State, Winner};
+use crate::def::{GameDef, TermKind};
+use crate::state::{NONE, State, Winner};
 use crate::world::{group_len, live_count};
 
 pub(super) fn termination_handling(def: &GameDef, st: &mut State) {
@@ -18,10 +18,10 @@ pub(super) fn termination_handling(def: &GameDef, st: &mut State) {
         }
         let may_end = !st.cannot_end;
         let done = match &term.kind {
-            TermKind::SpriteCounter { .. } => may_end && counted(st, term) <= term.limit,
-            TermKind::SpriteCounterMore { .. } => may_end && counted(st, term) >= term.limit,
-            TermKind::MultiSpriteCounter { min, .. } => {
-                let n = counted(st, term);
+            TermKind::SpriteCounter { itype } => may_end && live_count(def, st, *itype) <= term.limit,
+            TermKind::SpriteCounterMore { itype } => may_end && live_count(def, st, *itype) >= term.limit,
+            TermKind::MultiSpriteCounter { itypes, min } => {
+                let n: i32 = itypes.iter().map(|&t| live_count(def, st, t)).sum();
                 may_end && (n == term.limit || (*min && n > term.limit))
             }
             TermKind::MultiSpriteCounterSubTypes { itype, subtypes } => {
@@ -37,8 +37,8 @@ pub(super) fn termination_handling(def: &GameDef, st: &mut State) {
                         == *subtypes
             }
             TermKind::Timeout => st.tick >= term.limit,
-            TermKind::StopCounter { min, .. } => {
-                let n = counted(st, term);
+            TermKind::StopCounter { itypes, min } => {
+                let n: i32 = itypes.iter().map(|&t| live_count(def, st, t)).sum();
                 st.cannot_end = if *min { n > term.limit } else { n == term.limit };
                 false
             }
@@ -50,19 +50,4 @@ pub(super) fn termination_handling(def: &GameDef, st: &mut State) {
             }
         }
     }
-}
-
-/// The live sprites a counter termination sums ([`TermDef::counted`]): the list lengths of its types
-/// (static ones by their live count) plus the avatars that are not disabled. The same number as the sum of
-/// `live_count` over its types.
-fn counted(st: &State, term: &TermDef) -> i32 {
-    let mut n = 0;
-    for &t in &term.counted {
-        n += st.static_live[t as usize] as i32 + st.type_len(t) as i32;
-    }
-    for &t in &term.counted_avatars {
-        n += st.static_live[t as usize] as i32;
-        n += st.of_type(t).iter().filter(|&&i| !st.sprites[i as usize].has(Sprite::DISABLED)).count() as i32;
-    }
-    n
 }
