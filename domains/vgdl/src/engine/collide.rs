@@ -135,8 +135,7 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
             let first_dynamic_only = subs_a.iter().all(|&t| st.static_live[t as usize] == 0);
             // Moving first sprites while the touch masks hold: the line, or a first sprite, that overlaps
             // nothing of the second list is skipped without a search.
-            if touch.valid && first_dynamic_only && !touch.line_may_hit(subs_a, types_b) {
-                touch.skips += 4;
+            if touch.valid && first_dynamic_only && touch.skips_line(subs_a, types_b) {
                 continue;
             }
             lens.clear();
@@ -178,11 +177,9 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
             let mut searched = 0;
             for &s1 in first.iter() {
                 if touch_line && touch.valid {
-                    if !touch.may_hit(s1, types_b) {
-                        touch.skips += 1;
+                    if touch.skips_first(s1, types_b) {
                         continue;
                     }
-                    touch.searches += 1;
                 } else if statics_only {
                     let r1 = rect(def, st, s1);
                     let m = if s1 & STATIC == 0 { masks.mask(def, s1 as usize, r1) } else { static_mask_of(def, r1) };
@@ -197,15 +194,12 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                 collect_hits(def, st, s1, subs_b, lens, any_static, sweep_rank, &mut sw, cand, hits);
                 for &s2 in hits.iter() {
                     if !is_killed(st, s1) && rects_intersect(rect(def, st, s1), rect(def, st, s2)) {
-                        if !touch.valid {
-                            st.score += run(def, rules, st, rng, group, e, s1, s2);
-                            sw.dirty = true;
-                            continue;
-                        }
-                        let (created, before) = (st.sprites.len(), Touch::before(st, s1, s2));
+                        let upkeep = touch.valid.then(|| (st.sprites.len(), Touch::before(st, s1, s2)));
                         st.score += run(def, rules, st, rng, group, e, s1, s2);
                         sw.dirty = true;
-                        touch.changed(def, st, masks, before, moves_others, created);
+                        if let Some((created, before)) = upkeep {
+                            touch.changed(def, st, masks, before, moves_others, created);
+                        }
                     }
                 }
             }

@@ -34,8 +34,6 @@ const DIRECT_MAX: usize = 64;
 /// What the masks need from the game's lines, computed once per game (`GameDef::touch`).
 #[derive(Clone, Debug, Default)]
 pub(crate) struct TouchPlan {
-    /// Unordered type pairs (low id first) that some line names as (first subtype, second subtype).
-    pairs: Vec<(u16, u16)>,
     /// Types that are a first subtype of some line whose second list has a type with static sprites.
     masked: Vec<u16>,
     /// Per type: whether it is in `masked`.
@@ -57,9 +55,7 @@ pub(crate) fn plan(def: &GameDef, rules: &Rules) -> TouchPlan {
         let (subs_a, subs_b) = (&def.types[*a as usize].subtypes, &def.types[*b as usize].subtypes);
         for &ta in subs_a {
             for &tb in subs_b {
-                let p = (ta.min(tb), ta.max(tb));
-                if !plan.pairs.contains(&p) {
-                    plan.pairs.push(p);
+                if !plan.partners[ta as usize].contains(&tb) {
                     plan.partners[ta as usize].push(tb);
                     if ta != tb {
                         plan.partners[tb as usize].push(ta);
@@ -91,9 +87,9 @@ pub(super) struct Touch {
     /// Ticks counted in the current window.
     ticks: u32,
     /// First-sprite searches the masks skipped in the window (a skipped line counts as four).
-    pub(super) skips: u32,
+    skips: u32,
     /// Searches made anyway through the masks, and refreshes (which cost about as much), in the window.
-    pub(super) searches: u32,
+    searches: u32,
     /// Ticks left with the masks switched off.
     off: u32,
 }
@@ -135,11 +131,9 @@ impl Touch {
         let n = st.sprites.len();
         self.bits.clear();
         self.bits.resize(n, 0);
-        self.valid = !def.continuous;
+        // Continuous games never get here (their pair effects have a search of their own).
+        self.valid = true;
         self.refreshed = 0;
-        if !self.valid {
-            return;
-        }
         let plan = &def.touch;
         for &t in &plan.masked {
             for &i in st.of_type(t) {
@@ -187,16 +181,35 @@ impl Touch {
         }
     }
 
-    /// Whether some first sprite of `subs_a` may overlap a sprite of the types in `types_b`.
+    /// Whether a line can be skipped: no sprite of its (moving) first types `subs_a` overlaps one of the
+    /// types in `types_b`. Counted as four skipped searches.
     #[inline]
-    pub(super) fn line_may_hit(&self, subs_a: &[u16], types_b: u64) -> bool {
-        subs_a.iter().any(|&t| self.type_bits[t as usize] & types_b != 0)
+    pub(super) fn skips_line(&mut self, subs_a: &[u16], types_b: u64) -> bool {
+        let skip = !subs_a.iter().any(|&t| self.type_bits[t as usize] & types_b != 0);
+        if skip {
+            self.skipped(4);
+        }
+        skip
     }
 
-    /// Whether first sprite `s1` (moving) may overlap a sprite of the types in `types_b`.
+    /// Whether first sprite `s1` (moving) can be skipped: it overlaps none of the types in `types_b`.
+    /// Counted as a skip, or as a search made.
     #[inline]
-    pub(super) fn may_hit(&self, s1: u32, types_b: u64) -> bool {
-        self.bits.get(s1 as usize).is_none_or(|&m| m & types_b != 0)
+    pub(super) fn skips_first(&mut self, s1: u32, types_b: u64) -> bool {
+        let skip = self.bits.get(s1 as usize).is_some_and(|&m| m & types_b == 0);
+        if skip {
+            self.skipped(1);
+        } else {
+            self.searches += 1;
+        }
+        skip
+    }
+
+    #[inline]
+    fn skipped(&mut self, n: u32) {
+        self.skips += n;
+        #[cfg(test)]
+        tests::SKIPPED.with(|c| c.set(c.get() + u64::from(n)));
     }
 
     /// What an effect's sprites look like before it runs, for [`Touch::changed`].
@@ -225,17 +238,14 @@ impl Touch {
             self.valid = false;
             return;
         }
-        let n =
-            before.iter().filter(|&&(i, old)| i != NONE && shape(st, i).1 != old).count() + st.sprites.len() - created;
-        self.refreshed += n;
+        let moved = before.map(|(i, old)| (i != NONE && shape(st, i).1 != old).then_some(i));
+        self.refreshed += moved.iter().flatten().count() + st.sprites.len() - created;
         if self.refreshed > REFRESH_MAX {
             self.valid = false;
             return;
         }
-        for (i, old) in before {
-            if i != NONE && shape(st, i).1 != old {
-                self.refresh(def, st, masks, i);
-            }
+        for i in moved.into_iter().flatten() {
+            self.refresh(def, st, masks, i);
         }
         if created < st.sprites.len() {
             self.bits.resize(st.sprites.len(), 0);
@@ -393,6 +403,8 @@ pub(super) mod tests {
 
     thread_local! {
         pub(crate) static MODE: Cell<Mode> = const { Cell::new(Mode::Adaptive) };
+        /// First-sprite searches the masks skipped on this thread (a skipped line counts as four).
+        pub(crate) static SKIPPED: Cell<u64> = const { Cell::new(0) };
     }
 
     /// Plays one episode of random actions from `seed` in `mode`, recording every tick's sprites and score.
@@ -421,17 +433,26 @@ pub(super) mod tests {
         let dir = std::path::Path::new(crate::BUNDLED_GAMES_DIR);
         let mut ticks = 0;
         let mut effects_games = 0;
+        let mut skipped_on = 0;
         for name in PAPER_GAMES {
             let text = std::fs::read_to_string(dir.join(format!("{name}.txt"))).unwrap();
             for level in 0..5 {
                 let lt = std::fs::read_to_string(dir.join(format!("{name}_lvl{level}.txt"))).unwrap();
                 let game = VgdlGame::from_sources(&text, name, &lt, name).unwrap();
-                if !game.def().touch.pairs.is_empty() {
+                if game.def().touch.partners.iter().any(|p| !p.is_empty()) {
                     effects_games += 1;
                 }
                 for seed in 0..3 {
+                    let before = SKIPPED.with(|c| c.get());
                     let on = play(&game, seed, 400, Mode::On);
+                    let after_on = SKIPPED.with(|c| c.get());
+                    skipped_on += after_on - before;
                     let off = play(&game, seed, 400, Mode::Off);
+                    assert_eq!(
+                        SKIPPED.with(|c| c.get()),
+                        after_on,
+                        "{name} level {level}: the masks skipped work while off"
+                    );
                     assert_eq!(on.len(), off.len(), "{name} level {level} seed {seed}: episode lengths differ");
                     for (t, (a, b)) in on.iter().zip(&off).enumerate() {
                         assert!(a == b, "{name} level {level} seed {seed}: tick {t} differs with the masks on");
@@ -441,5 +462,7 @@ pub(super) mod tests {
             }
         }
         assert!(effects_games >= 90 && ticks > 50_000, "{effects_games} levels with pairs, {ticks} ticks");
+        // The equality above holds trivially if the masks never skip anything: they must do their work.
+        assert!(skipped_on as usize > 10 * ticks, "the masks skipped only {skipped_on} searches in {ticks} ticks");
     }
 }
