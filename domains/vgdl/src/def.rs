@@ -72,6 +72,14 @@ pub struct Props {
     pub cont: ContProps,
 }
 
+impl Props {
+    /// Whether `VGDLSprite.update` moves the sprite along its orientation: neither static nor only active.
+    #[inline]
+    pub fn moves_passively(&self) -> bool {
+        !self.is_static && !self.only_active
+    }
+}
+
 /// GVGAI's physics fields of a sprite type that only continuous physics reads (plus the size multipliers).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ContProps {

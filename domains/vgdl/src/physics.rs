@@ -77,10 +77,34 @@ pub(crate) fn grid_passive_move(p: &Props, block: i32, s: &mut Sprite) {
 }
 
 pub(crate) fn update_passive(def: &GameDef, s: &mut Sprite) {
-    let p = props(def, s);
-    if !p.is_static && !p.only_active {
+    if props(def, s).moves_passively() {
         passive_movement(def, s);
     }
+}
+
+/// [`update_passive`] for a grid-physics sprite whose type's properties are `p` (`block`: the block size;
+/// `moves`: `p.moves_passively()`, which a loop over one type's sprites reads once).
+#[inline(always)]
+pub(crate) fn grid_update_passive(p: &Props, moves: bool, block: i32, s: &mut Sprite) {
+    if moves {
+        if s.has(Sprite::FIRST_TICK) {
+            s.set(Sprite::FIRST_TICK, false);
+        } else {
+            grid_passive_move(p, block, s);
+        }
+    }
+}
+
+/// [`base_update`] for a grid-physics sprite whose type's properties are `p`: the passive move, then the
+/// time-to-live countdown. Returns whether its time is up (the caller kills it).
+#[inline(always)]
+pub(crate) fn grid_base_update(p: &Props, moves: bool, block: i32, s: &mut Sprite) -> bool {
+    grid_update_passive(p, moves, block, s);
+    if s.ttl > 0 {
+        s.ttl -= 1;
+        return false;
+    }
+    s.ttl == 0
 }
 
 /// `VGDLSprite.update`: passive movement, then the time-to-live countdown.

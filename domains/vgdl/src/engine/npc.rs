@@ -5,9 +5,11 @@ use rand::RngCore;
 use super::Scratch;
 use super::chase::distance;
 use crate::classes::SpriteClass;
-use crate::def::{GameDef, Props};
+use crate::def::GameDef;
 use crate::java_random::JavaDraws;
-use crate::physics::{active_movement, base_update, grid_active_move, grid_passive_move, pre_movement, update_passive};
+use crate::physics::{
+    active_movement, base_update, grid_active_move, grid_base_update, grid_update_passive, pre_movement, update_passive,
+};
 use crate::state::{Sprite, State};
 use crate::values::Dir;
 use crate::world::{add_sprite, class_of, for_each_in_group, group_into, group_len, kill, props, rect};
@@ -51,7 +53,7 @@ fn chaser_update_in<const CONT: bool>(
     if CONT {
         update_passive(def, &mut st.sprites[i as usize]);
     } else {
-        passive_step(p, !p.is_static && !p.only_active, def.block_size, &mut st.sprites[i as usize]);
+        grid_update_passive(p, p.moves_passively(), def.block_size, &mut st.sprites[i as usize]);
     }
     // The fields the search reads, not a copy of the whole sprite.
     let me = {
@@ -201,7 +203,7 @@ fn spawn_point_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCo
     }
     if p.cont.on {
         base_update(def, st, i);
-    } else if base_step(p, !p.is_static && !p.only_active, def.block_size, &mut st.sprites[i as usize]) {
+    } else if grid_base_update(p, p.moves_passively(), def.block_size, &mut st.sprites[i as usize]) {
         kill(def, st, i, false);
     }
     let s = &st.sprites[i as usize];
@@ -216,8 +218,7 @@ fn spawn_point_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCo
 /// avatar, so the list does not change and a sprite whose time is up is marked killed as `kill` would.
 pub(super) fn base_updates(def: &GameDef, st: &mut State, t: u16) {
     let p = &def.types[t as usize].props;
-    let passive = !p.is_static && !p.only_active;
-    let block = def.block_size;
+    let (moves, block) = (p.moves_passively(), def.block_size);
     let State { sprites, order, type_off, any_killed, .. } = st;
     for &i in &order[type_off[t as usize] as usize..type_off[t as usize + 1] as usize] {
         let s = &mut sprites[i as usize];
@@ -225,22 +226,9 @@ pub(super) fn base_updates(def: &GameDef, st: &mut State, t: u16) {
             continue;
         }
         pre_movement(s);
-        if base_step(p, passive, block, s) {
+        if grid_base_update(p, moves, block, s) {
             s.set(Sprite::KILLED, true);
             *any_killed = true;
-        }
-    }
-}
-
-/// `physics::update_passive` for a grid-physics sprite whose type's properties are `p` (`passive`: neither
-/// static nor only active).
-#[inline(always)]
-fn passive_step(p: &Props, passive: bool, block: i32, s: &mut Sprite) {
-    if passive {
-        if s.has(Sprite::FIRST_TICK) {
-            s.set(Sprite::FIRST_TICK, false);
-        } else {
-            grid_passive_move(p, block, s);
         }
     }
 }
@@ -250,8 +238,7 @@ fn passive_step(p: &Props, passive: bool, block: i32, s: &mut Sprite) {
 /// properties read once. Nothing here creates or kills a sprite, so the list does not change.
 pub(super) fn random_updates(def: &GameDef, st: &mut State, t: u16, rng: &mut dyn RngCore) {
     let p = &def.types[t as usize].props;
-    let passive = !p.is_static && !p.only_active;
-    let block = def.block_size;
+    let (moves, block) = (p.moves_passively(), def.block_size);
     let State { sprites, order, type_off, .. } = st;
     for &i in &order[type_off[t as usize] as usize..type_off[t as usize + 1] as usize] {
         let s = &mut sprites[i as usize];
@@ -259,27 +246,11 @@ pub(super) fn random_updates(def: &GameDef, st: &mut State, t: u16, rng: &mut dy
             continue;
         }
         pre_movement(s);
-        passive_step(p, passive, block, s);
+        grid_update_passive(p, moves, block, s);
         let d = random_dir(p.cons, s, rng);
         let speed = s.speed;
         grid_active_move(p, block, s, d, speed);
     }
-}
-
-/// `VGDLSprite.update` (`physics::base_update`) for a grid-physics sprite whose type's properties are `p`
-/// (`passive`: neither static nor only active; `block`: the block size): the passive move along its
-/// orientation, then the time-to-live countdown. Returns whether its time is up (the caller kills it).
-#[inline(always)]
-fn base_step(p: &Props, passive: bool, block: i32, s: &mut Sprite) -> bool {
-    passive_step(p, passive, block, s);
-    if s.ttl > -1 {
-        if s.ttl > 0 {
-            s.ttl -= 1;
-        } else {
-            return true;
-        }
-    }
-    false
 }
 
 #[inline(always)]
