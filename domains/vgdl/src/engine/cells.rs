@@ -39,11 +39,9 @@ pub(super) fn static_mask_of(def: &GameDef, r: Rect) -> u64 {
         if let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) =
             (cols.get(x as usize), cols.get((x + w - 1) as usize), rows.get(y as usize), rows.get((y + h - 1) as usize))
         {
-            let (dx, dy) = (usize::from(x1 - x0), usize::from(y1 - y0));
-            if dx <= 1 && dy <= 1 {
-                let cells = def.static_cell_types.len();
-                let k = (dx + 2 * dy) * cells + usize::from(y0) * def.grid.0 + usize::from(x0);
-                return def.static_blocks.get(k).copied().unwrap_or(u64::MAX);
+            let (x0, x1, y0, y1) = (usize::from(x0), usize::from(x1), usize::from(y0), usize::from(y1));
+            if x1 - x0 <= 1 && y1 - y0 <= 1 {
+                return block_mask(def, x0, x1, y0, y1);
             }
         }
     }
@@ -60,13 +58,12 @@ fn static_mask_general(def: &GameDef, r: Rect) -> u64 {
     let Some((x0, x1, y0, y1)) = clamped_cells(def, r).filter(|_| masks.len() == def.grid.0 * def.grid.1) else {
         return u64::MAX;
     };
-    let w = def.grid.0;
-    let (dx, dy) = (x1 - x0, y1 - y0);
     // A sprite no larger than a cell covers at most 2 x 2 cells: one block mask. The loop is for larger
     // rectangles.
-    if dx <= 1 && dy <= 1 {
-        return def.static_blocks.get((dx + 2 * dy) * masks.len() + y0 * w + x0).copied().unwrap_or(u64::MAX);
+    if x1 - x0 <= 1 && y1 - y0 <= 1 {
+        return block_mask(def, x0, x1, y0, y1);
     }
+    let w = def.grid.0;
     let mut m = 0;
     for cy in y0..=y1 {
         for cx in x0..=x1 {
@@ -74,6 +71,13 @@ fn static_mask_general(def: &GameDef, r: Rect) -> u64 {
         }
     }
     m
+}
+
+/// The block mask ([`GameDef::static_blocks`]) of cells `x0..=x1` by `y0..=y1`, at most 2 x 2.
+#[inline(always)]
+fn block_mask(def: &GameDef, x0: usize, x1: usize, y0: usize, y1: usize) -> u64 {
+    let k = (x1 - x0 + 2 * (y1 - y0)) * def.static_cell_types.len() + y0 * def.grid.0 + x0;
+    def.static_blocks.get(k).copied().unwrap_or(u64::MAX)
 }
 
 /// A sprite rectangle (x, y, w, h).
@@ -146,6 +150,39 @@ mod tests {
                 assert_eq!((y0, y1), (clamp(v / 2, gh), clamp(v / 2 + 2 * bs - 1, gh)), "v={v} bs={bs}");
             }
             assert_eq!(clamped_cells(def, (5, 5, 0, bs)), None);
+        }
+    }
+
+    /// The block masks and the inline path give exactly the OR of the cell masks a rectangle covers
+    /// (clamped into the level), for rectangles of every size around and across the level's edges.
+    #[test]
+    fn static_masks_are_the_union_of_the_cells_covered() {
+        let dir = std::path::Path::new(crate::BUNDLED_GAMES_DIR);
+        for name in ["aliens", "escape", "chopper", "plaqueattack"] {
+            let text = std::fs::read_to_string(dir.join(format!("{name}.txt"))).unwrap();
+            let lt = std::fs::read_to_string(dir.join(format!("{name}_lvl0.txt"))).unwrap();
+            let game = VgdlGame::from_sources(&text, name, &lt, name).unwrap();
+            let def = game.def();
+            let (bs, (gw, gh)) = (def.block_size, def.grid);
+            let (w, h) = (gw as i32 * bs, gh as i32 * bs);
+            let mut nonzero = 0;
+            for y in (-bs..h + bs).step_by((bs / 3).max(1) as usize) {
+                for x in (-bs..w + bs).step_by((bs / 3).max(1) as usize) {
+                    for (rw, rh) in [(bs, bs), (bs / 2, bs), (bs, bs / 2), (1, 1), (2 * bs, bs), (3 * bs, 2 * bs)] {
+                        let r = (x, y, rw.max(1), rh.max(1));
+                        let (x0, x1, y0, y1) = clamped_cells(def, r).unwrap();
+                        let mut want = 0;
+                        for cy in y0..=y1 {
+                            for cx in x0..=x1 {
+                                want |= def.static_cell_types[cy * gw + cx];
+                            }
+                        }
+                        assert_eq!(super::static_mask_of(def, r), want, "{name} {r:?}");
+                        nonzero += usize::from(want != 0);
+                    }
+                }
+            }
+            assert!(nonzero > 100, "{name}: only {nonzero} rectangles meet a static sprite");
         }
     }
 }
