@@ -86,17 +86,11 @@ pub(crate) fn is_killed(st: &State, r: u32) -> bool {
 
 /// Appends type `t`'s own sprite group (static sprites first, then moving ones, each in creation order).
 pub(crate) fn group_into(def: &GameDef, st: &State, t: u16, out: &mut Vec<u32>) {
-    if st.static_live[t as usize] > 0 {
-        for k in def.static_off[t as usize]..def.static_off[t as usize + 1] {
-            if st.static_is_alive(k as usize) {
-                out.push(STATIC | k);
-            }
-        }
-    }
-    out.extend_from_slice(st.of_type(t));
+    for_each_in_group(def, st, t, |i| out.push(i));
 }
 
-/// Calls `f` on each sprite of type `t`'s own group, in [`group_into`]'s order, without collecting them.
+/// Calls `f` on each sprite of type `t`'s own group: its live static sprites, then its moving ones, each in
+/// creation order.
 #[inline(always)]
 pub(crate) fn for_each_in_group(def: &GameDef, st: &State, t: u16, mut f: impl FnMut(u32)) {
     if st.static_live[t as usize] > 0 {
