@@ -290,6 +290,8 @@ pub struct GameDef {
     pub mask_uid: u64,
     /// Which type pairs and types the collision search's per-tick touch masks cover (`engine::touch`).
     pub(crate) touch: crate::engine::TouchPlan,
+    /// The grid pair lines laid out for the collision search (`engine::lines`).
+    pub(crate) lines: crate::engine::LinePlan,
     /// Column of each pixel x in `0..screen width` (`x / block_size`), built with `static_cell_types`: a
     /// rectangle's cells clamped into the grid are two table loads per axis instead of divisions.
     pub col_of: Vec<u16>,

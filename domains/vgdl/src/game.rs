@@ -110,6 +110,7 @@ impl VgdlGame {
         let mut initial = engine::initial_state(&def, &rules);
         engine::split_statics(&mut def, &mut initial);
         def.touch = engine::plan_touch(&def, &rules);
+        def.lines = engine::plan_lines(&def, &rules);
         let name = ast.file.rsplit('/').next().unwrap_or(&ast.file).trim_end_matches(".txt").to_string();
         Ok(VgdlGame {
             def: Arc::new(def),

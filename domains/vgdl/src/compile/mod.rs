@@ -183,6 +183,7 @@ pub(crate) fn compile(ast: &GameAst, level: &LevelText, diag: &mut Diag) -> Resu
         max_sprites: MAX_SPRITES,
         mask_uid: 0,
         touch: Default::default(),
+        lines: Default::default(),
         col_of: Vec::new(),
         row_of: Vec::new(),
         paths,

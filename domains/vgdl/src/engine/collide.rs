@@ -8,6 +8,7 @@ use rand::RngCore;
 
 use super::Scratch;
 use super::cells::{MaskCache, clamped_cells, static_mask_of, type_bit};
+use super::lines::Live;
 use super::touch::{Touch, sweep_key, sweep_x};
 use crate::def::GameDef;
 use crate::effects::{Exec, Rules};
@@ -88,13 +89,18 @@ fn eos_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngCo
     for &t in &rules.eos_order {
         for &e in &rules.eos_effects[t as usize] {
             for &sub in &def.types[t as usize].subtypes {
-                let mut k = 0;
+                let at_edge = |s: &Sprite| {
+                    let inside = s.x >= 0 && s.y >= 0 && s.x + s.w <= sw && s.y + s.h <= sh;
+                    !inside && s.flags & (Sprite::KILLED | Sprite::DISABLED) == 0
+                };
+                // Nothing runs before the first sprite at the edge, so the walk starts there.
+                let Some(mut k) = st.of_type(sub).iter().position(|&i| at_edge(&st.sprites[i as usize])) else {
+                    continue;
+                };
                 while k < st.type_len(sub) {
                     let i = st.type_nth(sub, k);
                     k += 1;
-                    let s = &st.sprites[i as usize];
-                    let inside = s.x >= 0 && s.y >= 0 && s.x + s.w <= sw && s.y + s.h <= sh;
-                    if !inside && s.flags & (Sprite::KILLED | Sprite::DISABLED) == 0 {
+                    if at_edge(&st.sprites[i as usize]) {
                         let sc = run(def, rules, st, rng, group, e, i, NONE);
                         st.score += sc;
                     }
@@ -120,86 +126,86 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
         return;
     }
     touch.begin(def, st, masks, sweep);
-    for (a, b, efs) in &rules.pairs {
-        let subs_b = &def.types[*b as usize].subtypes;
-        let subs_a = &def.types[*a as usize].subtypes;
-        let types_b = subs_b.iter().fold(0, |m, &t| m | type_bit(t));
-        for &e in efs {
-            if !st.shields.is_empty() && st.shields.contains(&(*a, *b, rules.effects[e].name_id)) {
-                continue;
+    let plan = &def.lines;
+    let mut live = Live::of(st, plan.exact);
+    for line in &plan.lines {
+        let (a, b, e) = (line.a, line.b, line.effect);
+        if !st.shields.is_empty() && st.shields.contains(&(a, b, line.name_id)) {
+            continue;
+        }
+        // Many lines name types that have no sprite now (transformed-into types, spent spawners): the
+        // live bits say so in a test or two.
+        let (subs_a, subs_b) = (plan.subs_a(line), plan.subs_b(line));
+        let (first_moving, first_static) =
+            (live.any_moving(st, line.types_a, subs_a), live.any_static(st, line.types_a, subs_a));
+        if !first_moving && !first_static {
+            continue;
+        }
+        let (second_moving, any_static) =
+            (live.any_moving(st, line.types_b, subs_b), live.any_static(st, line.types_b, subs_b));
+        if !second_moving && !any_static {
+            continue;
+        }
+        let types_b = line.types_b;
+        let first_dynamic_only = !first_static;
+        // Moving first sprites while the touch masks hold: the line, or a first sprite, that overlaps
+        // nothing of the second list is skipped without a search.
+        if touch.valid && first_dynamic_only && touch.skips_line(subs_a, types_b) {
+            continue;
+        }
+        lens.clear();
+        lens.extend(subs_b.iter().map(|&t| st.type_len(t) as u32));
+        let moves_others = line.moves_others;
+        let long_rank = lens.iter().position(|&n| n as usize >= SWEEP_MIN).unwrap_or(usize::MAX);
+        let mut sw = Sweep { list: sweep, dirty: true, max_w: 0 };
+        // With only static sprites in the second list (the common `mover wall` line), a first sprite
+        // whose cells hold none of their types has no hit; the level's masks say so in a few loads.
+        let statics_only = !second_moving;
+        // Moving first sprites searched through the touch masks: the line's first list is not narrowed
+        // (the masks skip more), and a long second list is sorted once enough first sprites search it.
+        let touch_line = touch.valid && first_dynamic_only;
+        first.clear();
+        if !first_moving && !any_static && !moves_others {
+            statics_touched(def, st, subs_a, subs_b, lens, near, masks);
+            first.extend(near.iter().map(|&(_, k)| STATIC | k));
+        } else {
+            for &sub in subs_a {
+                group_into(def, st, sub, first);
             }
-            // Many lines name types that have no sprite now (transformed-into types, spent spawners).
-            if !subs_a.iter().any(|&t| st.type_len(t) > 0 || st.static_live[t as usize] > 0) {
-                continue;
+            let disjoint = !subs_a.iter().any(|&t| group_len(st, t) > 0 && subs_b.contains(&t));
+            let narrow = !touch_line && first.len() >= SWEEP_MIN && first_dynamic_only;
+            if narrow && !any_static && !moves_others && disjoint {
+                narrow_first(def, st, subs_b, lens, first, sw.list, cand, near);
             }
-            let first_dynamic_only = subs_a.iter().all(|&t| st.static_live[t as usize] == 0);
-            // Moving first sprites while the touch masks hold: the line, or a first sprite, that overlaps
-            // nothing of the second list is skipped without a search.
-            if touch.valid && first_dynamic_only && touch.skips_line(subs_a, types_b) {
-                continue;
-            }
-            lens.clear();
-            let mut any_second = false;
-            let mut any_static = false;
-            for &sub in subs_b {
-                lens.push(st.type_len(sub) as u32);
-                any_second |= st.type_len(sub) > 0 || st.static_live[sub as usize] > 0;
-                any_static |= st.static_live[sub as usize] > 0;
-            }
-            if !any_second {
-                continue;
-            }
-            let moves_others = rules.effects[e].moves_others;
-            let long_rank = lens.iter().position(|&n| n as usize >= SWEEP_MIN).unwrap_or(usize::MAX);
-            let mut sw = Sweep { list: sweep, dirty: true, max_w: 0 };
-            // With only static sprites in the second list (the common `mover wall` line), a first sprite
-            // whose cells hold none of their types has no hit; the level's masks say so in a few loads.
-            let statics_only = lens.iter().all(|&n| n == 0);
-            // Moving first sprites searched through the touch masks: the line's first list is not narrowed
-            // (the masks skip more), and a long second list is sorted once enough first sprites search it.
-            let touch_line = touch.valid && first_dynamic_only;
-            first.clear();
-            let first_static_only = subs_a.iter().all(|&t| st.type_len(t) == 0);
-            if first_static_only && !any_static && !moves_others {
-                statics_touched(def, st, subs_a, subs_b, lens, near, masks);
-                first.extend(near.iter().map(|&(_, k)| STATIC | k));
-            } else {
-                for &sub in subs_a {
-                    group_into(def, st, sub, first);
+        }
+        let eager = !touch_line && first.len() >= SWEEP_FIRST_MIN;
+        let mut searched = 0;
+        for &s1 in first.iter() {
+            if touch_line && touch.valid {
+                if touch.skips_first(s1, types_b) {
+                    continue;
                 }
-                let disjoint = !subs_a.iter().any(|&t| group_len(st, t) > 0 && subs_b.contains(&t));
-                let narrow = !touch_line && first.len() >= SWEEP_MIN && first_dynamic_only;
-                if narrow && !any_static && !moves_others && disjoint {
-                    narrow_first(def, st, subs_b, lens, first, sw.list, cand, near);
+            } else if statics_only {
+                let r1 = rect(def, st, s1);
+                let m = if s1 & STATIC == 0 { masks.mask(def, s1 as usize, r1) } else { static_mask_of(def, r1) };
+                if m & types_b == 0 {
+                    continue;
                 }
             }
-            let eager = !touch_line && first.len() >= SWEEP_FIRST_MIN;
-            let mut searched = 0;
-            for &s1 in first.iter() {
-                if touch_line && touch.valid {
-                    if touch.skips_first(s1, types_b) {
-                        continue;
-                    }
-                } else if statics_only {
-                    let r1 = rect(def, st, s1);
-                    let m = if s1 & STATIC == 0 { masks.mask(def, s1 as usize, r1) } else { static_mask_of(def, r1) };
-                    if m & types_b == 0 {
-                        continue;
-                    }
-                }
-                searched += 1;
-                // Sorting a long second list pays only when enough first sprites search it.
-                let sweep_rank = if eager || searched >= SWEEP_FIRST_MIN { long_rank } else { usize::MAX };
-                hits.clear();
-                collect_hits(def, st, s1, subs_b, lens, any_static, sweep_rank, &mut sw, cand, hits);
-                for &s2 in hits.iter() {
-                    if !is_killed(st, s1) && rects_intersect(rect(def, st, s1), rect(def, st, s2)) {
-                        let upkeep = touch.valid.then(|| (st.sprites.len(), Touch::before(st, s1, s2)));
-                        st.score += run(def, rules, st, rng, group, e, s1, s2);
-                        sw.dirty = true;
-                        if let Some((created, before)) = upkeep {
-                            touch.changed(def, st, masks, before, moves_others, created);
-                        }
+            searched += 1;
+            // Sorting a long second list pays only when enough first sprites search it.
+            let sweep_rank = if eager || searched >= SWEEP_FIRST_MIN { long_rank } else { usize::MAX };
+            hits.clear();
+            collect_hits(def, st, s1, subs_b, lens, any_static, sweep_rank, &mut sw, cand, hits);
+            for &s2 in hits.iter() {
+                if !is_killed(st, s1) && rects_intersect(rect(def, st, s1), rect(def, st, s2)) {
+                    let created = st.sprites.len();
+                    let before = touch.valid.then(|| Touch::before(st, s1, s2));
+                    st.score += run(def, rules, st, rng, group, e, s1, s2);
+                    sw.dirty = true;
+                    live.created(st, created);
+                    if let Some(before) = before {
+                        touch.changed(def, st, masks, before, moves_others, created);
                     }
                 }
             }

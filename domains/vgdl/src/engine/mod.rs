@@ -12,6 +12,7 @@ mod build;
 mod cells;
 mod chase;
 mod collide;
+mod lines;
 mod npc;
 mod terminate;
 mod touch;
@@ -21,6 +22,7 @@ use std::cell::RefCell;
 use rand::RngCore;
 
 pub(crate) use build::{initial_state, split_statics};
+pub(crate) use lines::{LinePlan, plan as plan_lines};
 pub(crate) use touch::{TouchPlan, plan as plan_touch};
 
 use crate::actions;
