@@ -125,9 +125,9 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
         crate::continuous::collide::pair_effects(def, rules, st, rng, group, first, cand, hits);
         return;
     }
-    touch.begin(def, st, masks, sweep);
     let plan = &def.lines;
     let mut live = Live::of(st, plan.exact);
+    touch.begin(def, st, &live, masks, sweep);
     for line in &plan.lines {
         let (a, b, e) = (line.a, line.b, line.effect);
         if !st.shields.is_empty() && st.shields.contains(&(a, b, line.name_id)) {

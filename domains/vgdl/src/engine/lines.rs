@@ -130,6 +130,18 @@ impl Live {
         self.statics & bits != 0 && (self.exact || subs.iter().any(|&t| st.static_live[t as usize] > 0))
     }
 
+    /// The moving bits, when every type has a bit of its own (bit `t` is type `t`).
+    #[inline]
+    pub(crate) fn exact_moving(&self) -> Option<u64> {
+        self.exact.then_some(self.moving)
+    }
+
+    /// Whether type `t` has moving sprites in its list.
+    #[inline]
+    pub(crate) fn has_moving(&self, st: &State, t: u16) -> bool {
+        self.moving & type_bit(t) != 0 && (self.exact || st.type_len(t) > 0)
+    }
+
     /// Adds the types of the sprites from index `from` on (those an effect just created).
     #[inline]
     pub(crate) fn created(&mut self, st: &State, from: usize) {

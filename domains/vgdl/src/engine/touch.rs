@@ -15,6 +15,8 @@ use crate::def::GameDef;
 use crate::effects::Rules;
 use crate::state::{NONE, STATIC, State};
 
+use super::lines::Live;
+
 /// Beyond this many changed or created sprites in a tick, the masks are given up for the rest of it
 /// (each refresh searches the sprite's partners, dearer than the old search when effects are many).
 const REFRESH_MAX: usize = 16;
@@ -40,6 +42,8 @@ pub(crate) struct TouchPlan {
     is_masked: Vec<bool>,
     /// Per type: the types it forms a pair with (itself included when a line pairs it with itself).
     partners: Vec<Vec<u16>>,
+    /// The [`type_bit`]s of the types with partners.
+    paired: u64,
 }
 
 /// Builds the plan from the pair lines; empty for continuous physics (whose search is elsewhere).
@@ -62,6 +66,7 @@ pub(crate) fn plan(def: &GameDef, rules: &Rules) -> TouchPlan {
                     }
                 }
             }
+            plan.paired |= type_bit(ta) | subs_b.iter().fold(0, |m, &tb| m | type_bit(tb));
             if subs_b.iter().any(|&tb| has_statics(tb)) && !plan.is_masked[ta as usize] {
                 plan.is_masked[ta as usize] = true;
                 plan.masked.push(ta);
@@ -100,7 +105,7 @@ impl Touch {
     /// many effects run), so each thread measures it: over a window of ticks, the masks stay on while
     /// they save at least [`PAY_RATIO`] searches per search or refresh they cost, else they are off for
     /// [`OFF_TICKS`] ticks and measured again. The choice changes only the work, never a result.
-    pub(super) fn begin(&mut self, def: &GameDef, st: &State, masks: &mut MaskCache, keys: &mut Vec<u64>) {
+    pub(super) fn begin(&mut self, def: &GameDef, st: &State, live: &Live, masks: &mut MaskCache, keys: &mut Vec<u64>) {
         if self.uid != def.mask_uid {
             (self.uid, self.ticks, self.skips, self.searches, self.off) = (def.mask_uid, 0, 0, 0, 0);
         }
@@ -115,7 +120,7 @@ impl Touch {
             self.valid = false;
             return;
         }
-        self.build(def, st, masks, keys);
+        self.build(def, st, live, masks, keys);
         self.ticks += 1;
         if self.ticks == WINDOW {
             if self.skips < PAY_RATIO * self.searches {
@@ -127,36 +132,37 @@ impl Touch {
 
     /// Builds the masks for the state as pair effects start. `keys` is scratch space for the sweeps.
     #[inline(never)]
-    fn build(&mut self, def: &GameDef, st: &State, masks: &mut MaskCache, keys: &mut Vec<u64>) {
+    fn build(&mut self, def: &GameDef, st: &State, live: &Live, masks: &mut MaskCache, keys: &mut Vec<u64>) {
         let n = st.sprites.len();
         self.bits.clear();
         self.bits.resize(n, 0);
+        self.type_bits.clear();
+        self.type_bits.resize(def.types.len(), 0);
         // Continuous games never get here (their pair effects have a search of their own).
         self.valid = true;
         self.refreshed = 0;
         let plan = &def.touch;
         for &t in &plan.masked {
             for &i in st.of_type(t) {
-                self.bits[i as usize] = masks.mask(def, i as usize, moving_rect(st, i));
+                let m = masks.mask(def, i as usize, moving_rect(st, i));
+                self.bits[i as usize] = m;
+                self.type_bits[t as usize] |= m;
             }
         }
         // Only types with moving sprites now, each pair once (from its lower type).
-        let off = &st.type_off;
-        let live = |t: u16| off[t as usize + 1] > off[t as usize];
-        for ta in 0..def.types.len() as u16 {
-            if !live(ta) {
-                continue;
-            }
+        let (bits, type_bits) = (&mut self.bits, &mut self.type_bits);
+        let mut pairs_of = |ta: u16| {
             for &tb in &plan.partners[ta as usize] {
-                if tb < ta || !live(tb) {
+                if tb < ta || !live.has_moving(st, tb) {
                     continue;
                 }
                 let (la, lb) = (st.of_type(ta), st.of_type(tb));
                 let (ba, bb) = (type_bit(ta), type_bit(tb));
-                let bits = &mut self.bits;
                 let mut hit = |i: u32, j: u32| {
                     bits[i as usize] |= bb;
                     bits[j as usize] |= ba;
+                    type_bits[ta as usize] |= bb;
+                    type_bits[tb as usize] |= ba;
                 };
                 if ta == tb {
                     self_pairs(st, la, keys, &mut hit);
@@ -173,11 +179,24 @@ impl Touch {
                     cross_pairs(st, la, lb, keys, &mut hit);
                 }
             }
-        }
-        self.type_bits.clear();
-        self.type_bits.resize(def.types.len(), 0);
-        for (s, &m) in st.sprites.iter().zip(&self.bits) {
-            self.type_bits[s.ty as usize] |= m;
+        };
+        match live.exact_moving() {
+            // The paired types with sprites, lowest first, without a test per type.
+            Some(moving) => {
+                let mut todo = moving & plan.paired;
+                while todo != 0 {
+                    let ta = todo.trailing_zeros() as u16;
+                    todo &= todo - 1;
+                    pairs_of(ta);
+                }
+            }
+            None => {
+                for ta in 0..def.types.len() as u16 {
+                    if live.has_moving(st, ta) {
+                        pairs_of(ta);
+                    }
+                }
+            }
         }
     }
 
