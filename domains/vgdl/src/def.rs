@@ -138,6 +138,39 @@ impl Default for ContProps {
     }
 }
 
+/// Every type's subtypes back to back, each with whether it is an avatar type: what counting a type's
+/// sprites reads (`world::live_count`, several times a tick for the terminations), without a visit to each
+/// subtype's definition (hundreds of bytes apart) and to a list of its own.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct SubtypeTable {
+    /// `list[off[t]..off[t + 1]]` are type `t`'s subtypes.
+    off: Vec<u32>,
+    /// (subtype, is an avatar type), type after type.
+    list: Vec<(u16, bool)>,
+}
+
+impl SubtypeTable {
+    /// The table of `types`.
+    pub(crate) fn of(types: &[TypeDef]) -> SubtypeTable {
+        let mut table = SubtypeTable { off: vec![0], list: Vec::new() };
+        for td in types {
+            let avatar = |s: u16| types[s as usize].class.is_some_and(|c| c.is_avatar());
+            table.list.extend(td.subtypes.iter().map(|&s| (s, avatar(s))));
+            table.off.push(table.list.len() as u32);
+        }
+        table
+    }
+
+    /// Type `t`'s subtypes (itself included), each with whether it is an avatar type.
+    #[inline]
+    pub(crate) fn get(&self, t: u16) -> &[(u16, bool)] {
+        match (self.off.get(t as usize), self.off.get(t as usize + 1)) {
+            (Some(&a), Some(&b)) => &self.list[a as usize..b as usize],
+            _ => &[],
+        }
+    }
+}
+
 /// One sprite type (a SpriteSet node, or the built-in `wall`/`avatar`).
 #[derive(Clone, Debug)]
 pub struct TypeDef {
@@ -245,6 +278,9 @@ pub struct GameDef {
     pub types: Vec<TypeDef>,
     /// GVGAI's `spriteOrder` (draw order; updates run in reverse).
     pub sprite_order: Vec<u16>,
+    /// The types the tick updates after the avatar, in update order (GVGAI's `spriteOrder` reversed), each
+    /// with its [`TypeDef::sprite_loop`]: inert and avatar types left out (set with them, `compile::inert`).
+    pub(crate) update_order: Vec<(u16, SpriteLoop)>,
     /// The leaf types in draw order (the trace's `n` keys).
     pub leaf_order: Vec<u16>,
     /// Terminations in file order.
@@ -290,6 +326,8 @@ pub struct GameDef {
     pub mask_uid: u64,
     /// Which type pairs and types the collision search's per-tick touch masks cover (`engine::touch`).
     pub(crate) touch: crate::engine::TouchPlan,
+    /// Every type's subtypes in one array, for counting (`world::live_count`).
+    pub(crate) counted: SubtypeTable,
     /// The grid pair lines laid out for the collision search (`engine::lines`).
     pub(crate) lines: crate::engine::LinePlan,
     /// Column of each pixel x in `0..screen width` (`x / block_size`), built with `static_cell_types`: a

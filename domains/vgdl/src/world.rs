@@ -210,9 +210,9 @@ pub(crate) fn modify_resource(def: &GameDef, st: &mut State, i: u32, res: u16, d
 /// avatar is ever disabled ([`kill`]), so the other types' sprites are counted by their list's length.
 pub(crate) fn live_count(def: &GameDef, st: &State, t: u16) -> i32 {
     let mut n = 0;
-    for &sub in &def.types[t as usize].subtypes {
+    for &(sub, avatar) in def.counted.get(t) {
         n += st.static_live[sub as usize] as i32;
-        if def.types[sub as usize].class.is_some_and(|c| c.is_avatar()) {
+        if avatar {
             n += st.of_type(sub).iter().filter(|&&i| !st.sprites[i as usize].has(Sprite::DISABLED)).count() as i32;
         } else {
             n += st.type_len(sub) as i32;

@@ -58,4 +58,8 @@ pub(super) fn mark_inert(def: &mut GameDef, rules: &Rules) {
             _ => SpriteLoop::General,
         };
     }
+    // The avatar moves first; a type's sprites all share its class, so the test is made once per type.
+    let skip = |t: u16| def.types[t as usize].inert || def.types[t as usize].class.is_some_and(|c| c.is_avatar());
+    def.update_order =
+        def.sprite_order.iter().rev().filter(|&&t| !skip(t)).map(|&t| (t, def.types[t as usize].sprite_loop)).collect();
 }

@@ -164,6 +164,7 @@ pub(crate) fn compile(ast: &GameAst, level: &LevelText, diag: &mut Diag) -> Resu
         file: file.to_string(),
         types,
         sprite_order,
+        update_order: Vec::new(),
         leaf_order,
         terminations,
         resource_slots: res_types,
@@ -184,11 +185,13 @@ pub(crate) fn compile(ast: &GameAst, level: &LevelText, diag: &mut Diag) -> Resu
         mask_uid: 0,
         touch: Default::default(),
         lines: Default::default(),
+        counted: Default::default(),
         col_of: Vec::new(),
         row_of: Vec::new(),
         paths,
         continuous,
     };
+    def.counted = crate::def::SubtypeTable::of(&def.types);
     inert::mark_inert(&mut def, &rules);
     Ok((def, rules))
 }

@@ -81,14 +81,11 @@ fn cycle(def: &GameDef, rules: &Rules, st: &mut State, action: u32, rng: &mut dy
         avatar::update_avatar(def, st, av, applied);
     }
     // Other sprites, reverse draw order, creation order within a type.
-    for oi in (0..def.sprite_order.len()).rev() {
-        let t = def.sprite_order[oi];
-        let td = &def.types[t as usize];
-        // The avatar moved first; a type's sprites all share its class, so the test is made once per type.
-        if td.inert || td.class.is_some_and(|c| c.is_avatar()) {
+    for &(t, sprite_loop) in &def.update_order {
+        if st.type_len(t) == 0 {
             continue;
         }
-        match td.sprite_loop {
+        match sprite_loop {
             SpriteLoop::Passive => {
                 npc::base_updates(def, st, t);
                 continue;
