@@ -96,6 +96,8 @@ fn cycle(def: &GameDef, rules: &Rules, st: &mut State, action: u32, rng: &mut dy
             }
             SpriteLoop::General => {}
         }
+        // A type's sprites all share its class.
+        let Some(class) = def.types[t as usize].class else { continue };
         let mut k = 0;
         while k < st.type_len(t) {
             let i = st.type_nth(t, k);
@@ -105,7 +107,7 @@ fn cycle(def: &GameDef, rules: &Rules, st: &mut State, action: u32, rng: &mut dy
                 continue;
             }
             pre_movement(s);
-            npc::update_sprite(def, st, i, rng, sc);
+            npc::update_sprite(def, st, i, class, rng, sc);
         }
     }
     collide::event_handling(def, rules, st, rng, sc);

@@ -12,7 +12,7 @@ use crate::physics::{
 };
 use crate::state::{Sprite, State};
 use crate::values::Dir;
-use crate::world::{add_sprite, class_of, for_each_in_group, group_into, group_len, kill, props, rect};
+use crate::world::{add_sprite, for_each_in_group, group_into, group_len, kill, props, rect};
 
 fn random_move(def: &GameDef, s: &mut Sprite, rng: &mut dyn RngCore) -> Dir {
     random_dir(props(def, s).cons, s, rng)
@@ -253,9 +253,16 @@ pub(super) fn random_updates(def: &GameDef, st: &mut State, t: u16, rng: &mut dy
     }
 }
 
+/// What GVGAI's `update` does for sprite `i`, whose type's class is `class`.
 #[inline(always)]
-pub(super) fn update_sprite(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCore, sc: &mut Scratch) {
-    let Some(class) = class_of(def, &st.sprites[i as usize]) else { return };
+pub(super) fn update_sprite(
+    def: &GameDef,
+    st: &mut State,
+    i: u32,
+    class: SpriteClass,
+    rng: &mut dyn RngCore,
+    sc: &mut Scratch,
+) {
     use SpriteClass::*;
     match class {
         Immovable | Passive | SpriteProducer | Door | Resource | ResourcePack | Conveyor | Missile | ErraticMissile

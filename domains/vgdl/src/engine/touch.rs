@@ -44,6 +44,8 @@ pub(crate) struct TouchPlan {
     partners: Vec<Vec<u16>>,
     /// The [`type_bit`]s of the types with partners.
     paired: u64,
+    /// Per type: the [`type_bit`]s of its partners.
+    partner_bits: Vec<u64>,
 }
 
 /// Builds the plan from the pair lines; empty for continuous physics (whose search is elsewhere).
@@ -73,6 +75,7 @@ pub(crate) fn plan(def: &GameDef, rules: &Rules) -> TouchPlan {
             }
         }
     }
+    plan.partner_bits = plan.partners.iter().map(|p| p.iter().fold(0, |m, &t| m | type_bit(t))).collect();
     plan
 }
 
@@ -151,49 +154,55 @@ impl Touch {
         }
         // Only types with moving sprites now, each pair once (from its lower type).
         let (bits, type_bits) = (&mut self.bits, &mut self.type_bits);
-        let mut pairs_of = |ta: u16| {
-            for &tb in &plan.partners[ta as usize] {
-                if tb < ta || !live.has_moving(st, tb) {
-                    continue;
-                }
-                let (la, lb) = (st.of_type(ta), st.of_type(tb));
-                let (ba, bb) = (type_bit(ta), type_bit(tb));
-                let mut hit = |i: u32, j: u32| {
-                    bits[i as usize] |= bb;
-                    bits[j as usize] |= ba;
-                    type_bits[ta as usize] |= bb;
-                    type_bits[tb as usize] |= ba;
-                };
-                if ta == tb {
-                    self_pairs(st, la, keys, &mut hit);
-                } else if la.len() * lb.len() <= DIRECT_MAX {
-                    for &i in la {
-                        let r = moving_rect(st, i);
-                        for &j in lb {
-                            if overlap(r, moving_rect(st, j)) {
-                                hit(i, j);
-                            }
+        let mut pair = |ta: u16, tb: u16| {
+            let (la, lb) = (st.of_type(ta), st.of_type(tb));
+            let (ba, bb) = (type_bit(ta), type_bit(tb));
+            let mut hit = |i: u32, j: u32| {
+                bits[i as usize] |= bb;
+                bits[j as usize] |= ba;
+                type_bits[ta as usize] |= bb;
+                type_bits[tb as usize] |= ba;
+            };
+            if ta == tb {
+                self_pairs(st, la, keys, &mut hit);
+            } else if la.len() * lb.len() <= DIRECT_MAX {
+                for &i in la {
+                    let r = moving_rect(st, i);
+                    for &j in lb {
+                        if overlap(r, moving_rect(st, j)) {
+                            hit(i, j);
                         }
                     }
-                } else {
-                    cross_pairs(st, la, lb, keys, &mut hit);
                 }
+            } else {
+                cross_pairs(st, la, lb, keys, &mut hit);
             }
         };
         match live.exact_moving() {
-            // The paired types with sprites, lowest first, without a test per type.
+            // Bit `t` is type `t`: the paired types with sprites, and their partners with sprites from
+            // themselves up, without a test per type (the order of the pairs does not matter: they only OR).
             Some(moving) => {
                 let mut todo = moving & plan.paired;
                 while todo != 0 {
                     let ta = todo.trailing_zeros() as u16;
                     todo &= todo - 1;
-                    pairs_of(ta);
+                    let mut tbs = plan.partner_bits[ta as usize] & moving & (u64::MAX << ta);
+                    while tbs != 0 {
+                        let tb = tbs.trailing_zeros() as u16;
+                        tbs &= tbs - 1;
+                        pair(ta, tb);
+                    }
                 }
             }
             None => {
                 for ta in 0..def.types.len() as u16 {
-                    if live.has_moving(st, ta) {
-                        pairs_of(ta);
+                    if !live.has_moving(st, ta) {
+                        continue;
+                    }
+                    for &tb in &plan.partners[ta as usize] {
+                        if tb >= ta && live.has_moving(st, tb) {
+                            pair(ta, tb);
+                        }
                     }
                 }
             }
