@@ -138,36 +138,56 @@ impl Default for ContProps {
     }
 }
 
-/// Every type's subtypes back to back, each with whether it is an avatar type: what counting a type's
-/// sprites reads (`world::live_count`, several times a tick for the terminations), without a visit to each
-/// subtype's definition (hundreds of bytes apart) and to a list of its own.
+/// Every type's subtypes back to back, and which types are avatar types: what the tick's hot loops read
+/// (counting for the terminations, EOS and pair lines, chasers' targets) instead of each type's definition,
+/// hundreds of bytes apart and with a list of its own.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct SubtypeTable {
     /// `list[off[t]..off[t + 1]]` are type `t`'s subtypes.
     off: Vec<u32>,
-    /// (subtype, is an avatar type), type after type.
-    list: Vec<(u16, bool)>,
+    /// The subtypes, type after type.
+    list: Vec<u16>,
+    /// Per type: whether its class is an avatar class.
+    avatar: Vec<bool>,
 }
 
 impl SubtypeTable {
     /// The table of `types`.
-    pub(crate) fn of(types: &[TypeDef]) -> SubtypeTable {
-        let mut table = SubtypeTable { off: vec![0], list: Vec::new() };
+    pub(crate) fn of_types(types: &[TypeDef]) -> SubtypeTable {
+        let mut table = SubtypeTable { off: vec![0], ..SubtypeTable::default() };
         for td in types {
-            let avatar = |s: u16| types[s as usize].class.is_some_and(|c| c.is_avatar());
-            table.list.extend(td.subtypes.iter().map(|&s| (s, avatar(s))));
+            table.list.extend_from_slice(&td.subtypes);
             table.off.push(table.list.len() as u32);
+            table.avatar.push(td.class.is_some_and(|c| c.is_avatar()));
         }
         table
     }
 
-    /// Type `t`'s subtypes (itself included), each with whether it is an avatar type.
+    /// Type `t`'s subtypes (itself included), as `TypeDef::subtypes`.
     #[inline]
-    pub(crate) fn get(&self, t: u16) -> &[(u16, bool)] {
-        match (self.off.get(t as usize), self.off.get(t as usize + 1)) {
-            (Some(&a), Some(&b)) => &self.list[a as usize..b as usize],
-            _ => &[],
+    pub(crate) fn of(&self, t: u16) -> &[u16] {
+        self.slice(self.range(t))
+    }
+
+    /// Where type `t`'s subtypes are in the table, for [`SubtypeTable::slice`] (empty for no type).
+    #[inline]
+    pub(crate) fn range(&self, t: u16) -> (u32, u32) {
+        match self.off.get(t as usize..t as usize + 2) {
+            Some(&[a, b]) => (a, b),
+            _ => (0, 0),
         }
+    }
+
+    /// The subtypes at `range` (from [`SubtypeTable::range`]).
+    #[inline]
+    pub(crate) fn slice(&self, range: (u32, u32)) -> &[u16] {
+        self.list.get(range.0 as usize..range.1 as usize).unwrap_or(&[])
+    }
+
+    /// Whether type `t`'s class is an avatar class.
+    #[inline]
+    pub(crate) fn is_avatar(&self, t: u16) -> bool {
+        self.avatar.get(t as usize).copied().unwrap_or(false)
     }
 }
 
@@ -326,8 +346,8 @@ pub struct GameDef {
     pub mask_uid: u64,
     /// Which type pairs and types the collision search's per-tick touch masks cover (`engine::touch`).
     pub(crate) touch: crate::engine::TouchPlan,
-    /// Every type's subtypes in one array, for counting (`world::live_count`).
-    pub(crate) counted: SubtypeTable,
+    /// Every type's subtypes in one array, for the tick's hot loops.
+    pub(crate) subtypes: SubtypeTable,
     /// The grid pair lines laid out for the collision search (`engine::lines`).
     pub(crate) lines: crate::engine::LinePlan,
     /// Column of each pixel x in `0..screen width` (`x / block_size`), built with `static_cell_types`: a

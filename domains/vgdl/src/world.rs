@@ -132,7 +132,7 @@ pub(crate) fn group_nth(def: &GameDef, st: &State, t: u16, n: usize) -> u32 {
 
 /// GVGAI `getNumSprites`: sprites of `t` and its subtypes.
 pub(crate) fn num_sprites(def: &GameDef, st: &State, t: u16) -> usize {
-    def.types[t as usize].subtypes.iter().map(|&s| group_len(st, s)).sum()
+    def.subtypes.of(t).iter().map(|&s| group_len(st, s)).sum()
 }
 
 /// GVGAI `addSprite`: refuses beyond the sprite limit or when a singleton (or singleton parent) exists.
@@ -210,9 +210,9 @@ pub(crate) fn modify_resource(def: &GameDef, st: &mut State, i: u32, res: u16, d
 /// avatar is ever disabled ([`kill`]), so the other types' sprites are counted by their list's length.
 pub(crate) fn live_count(def: &GameDef, st: &State, t: u16) -> i32 {
     let mut n = 0;
-    for &(sub, avatar) in def.counted.get(t) {
+    for &sub in def.subtypes.of(t) {
         n += st.static_live[sub as usize] as i32;
-        if avatar {
+        if def.subtypes.is_avatar(sub) {
             n += st.of_type(sub).iter().filter(|&&i| !st.sprites[i as usize].has(Sprite::DISABLED)).count() as i32;
         } else {
             n += st.type_len(sub) as i32;

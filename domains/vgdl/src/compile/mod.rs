@@ -185,13 +185,13 @@ pub(crate) fn compile(ast: &GameAst, level: &LevelText, diag: &mut Diag) -> Resu
         mask_uid: 0,
         touch: Default::default(),
         lines: Default::default(),
-        counted: Default::default(),
+        subtypes: Default::default(),
         col_of: Vec::new(),
         row_of: Vec::new(),
         paths,
         continuous,
     };
-    def.counted = crate::def::SubtypeTable::of(&def.types);
+    def.subtypes = crate::def::SubtypeTable::of_types(&def.types);
     inert::mark_inert(&mut def, &rules);
     Ok((def, rules))
 }

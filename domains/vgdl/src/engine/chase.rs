@@ -198,7 +198,7 @@ fn closest_targets(
     };
     group.clear();
     group_into(def, st, target_type, group);
-    for &sub in &def.types[target_type as usize].subtypes {
+    for &sub in def.subtypes.of(target_type) {
         group_into(def, st, sub, group);
     }
     let mut best = f64::MAX;

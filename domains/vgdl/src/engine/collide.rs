@@ -61,7 +61,7 @@ fn time_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                 st.score += te.score as f64;
             }
             Some(t) => {
-                for &sub in &def.types[t as usize].subtypes {
+                for &sub in def.subtypes.of(t) {
                     let mut k = 0;
                     while k < st.type_len(sub) {
                         let i = st.type_nth(sub, k);
@@ -88,7 +88,7 @@ fn eos_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngCo
     let (sw, sh) = def.screen_size();
     for &t in &rules.eos_order {
         for &e in &rules.eos_effects[t as usize] {
-            for &sub in &def.types[t as usize].subtypes {
+            for &sub in def.subtypes.of(t) {
                 let at_edge = |s: &Sprite| {
                     let inside = s.x >= 0 && s.y >= 0 && s.x + s.w <= sw && s.y + s.h <= sh;
                     !inside && s.flags & (Sprite::KILLED | Sprite::DISABLED) == 0
@@ -135,7 +135,7 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
         }
         // Many lines name types that have no sprite now (transformed-into types, spent spawners): the
         // live bits say so in a test or two.
-        let (subs_a, subs_b) = (plan.subs_a(line), plan.subs_b(line));
+        let (subs_a, subs_b) = (def.subtypes.slice(line.subs_a), def.subtypes.slice(line.subs_b));
         let (first_moving, first_static) =
             (live.any_moving(st, line.types_a, subs_a), live.any_static(st, line.types_a, subs_a));
         if !first_moving && !first_static {

@@ -3,8 +3,8 @@
 //!
 //! Most lines of a tick find no first or no second sprite (transformed-into types, spent spawners, bullets
 //! not yet fired), and deciding so from the type definitions costs a few cache lines per line: each type's
-//! definition and its subtype list live apart. Here each line's subtypes sit in one flat array beside their
-//! type bits, so a line with no live type on either side is passed over in a few loads.
+//! definition and its subtype list live apart. Here each line carries its types' bits (their subtypes are
+//! in `GameDef::subtypes`), so a line with no live type on either side is passed over in a few loads.
 
 use super::cells::type_bit;
 use crate::def::GameDef;
@@ -25,10 +25,10 @@ pub(crate) struct PairLine {
     pub(crate) name_id: u16,
     /// Whether the effect can move sprites other than its two (`Reach::moves_others`).
     pub(crate) moves_others: bool,
-    /// `a`'s subtypes: a range of [`LinePlan::types`].
-    subs_a: (u32, u32),
-    /// `b`'s subtypes: a range of [`LinePlan::types`].
-    subs_b: (u32, u32),
+    /// `a`'s subtypes: a [`SubtypeTable::range`](crate::def::SubtypeTable::range).
+    pub(crate) subs_a: (u32, u32),
+    /// `b`'s subtypes: a [`SubtypeTable::range`](crate::def::SubtypeTable::range).
+    pub(crate) subs_b: (u32, u32),
     /// The [`type_bit`]s of `a`'s subtypes.
     pub(crate) types_a: u64,
     /// The [`type_bit`]s of `b`'s subtypes.
@@ -40,39 +40,17 @@ pub(crate) struct PairLine {
 pub(crate) struct LinePlan {
     /// The lines' effects in search order.
     pub(crate) lines: Vec<PairLine>,
-    /// The subtype lists the lines refer to, back to back.
-    types: Vec<u16>,
     /// Whether every type has a bit of its own (at most 64 types), so that a type bit set in [`Live`]
     /// means that type has sprites; with more types, bits are shared and only their absence is certain.
     pub(crate) exact: bool,
 }
 
-impl LinePlan {
-    /// The first type's subtypes of `line`.
-    #[inline]
-    pub(crate) fn subs_a(&self, line: &PairLine) -> &[u16] {
-        &self.types[line.subs_a.0 as usize..line.subs_a.1 as usize]
-    }
-
-    /// The second type's subtypes of `line`.
-    #[inline]
-    pub(crate) fn subs_b(&self, line: &PairLine) -> &[u16] {
-        &self.types[line.subs_b.0 as usize..line.subs_b.1 as usize]
-    }
-}
-
 /// Lays the pair lines out for the search.
 pub(crate) fn plan(def: &GameDef, rules: &Rules) -> LinePlan {
     let mut plan = LinePlan { exact: def.types.len() <= 64, ..LinePlan::default() };
-    let push = |plan: &mut LinePlan, t: u16| {
-        let subs = &def.types[t as usize].subtypes;
-        let start = plan.types.len() as u32;
-        plan.types.extend_from_slice(subs);
-        ((start, plan.types.len() as u32), subs.iter().fold(0, |m, &s| m | type_bit(s)))
-    };
+    let bits = |t: u16| def.subtypes.of(t).iter().fold(0, |m, &s| m | type_bit(s));
     for (a, b, efs) in &rules.pairs {
-        let (subs_a, types_a) = push(&mut plan, *a);
-        let (subs_b, types_b) = push(&mut plan, *b);
+        let (types_a, types_b) = (bits(*a), bits(*b));
         for &e in efs {
             let ef = &rules.effects[e];
             plan.lines.push(PairLine {
@@ -81,8 +59,8 @@ pub(crate) fn plan(def: &GameDef, rules: &Rules) -> LinePlan {
                 effect: e,
                 name_id: ef.name_id,
                 moves_others: ef.moves_others,
-                subs_a,
-                subs_b,
+                subs_a: def.subtypes.range(*a),
+                subs_b: def.subtypes.range(*b),
                 types_a,
                 types_b,
             });

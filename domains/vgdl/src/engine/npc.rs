@@ -83,7 +83,7 @@ fn chaser_update_in<const CONT: bool>(
     if group_len(st, target) > 0 {
         for_each_in_group(def, st, target, &mut visit);
     } else {
-        for &sub in &def.types[target as usize].subtypes {
+        for &sub in def.subtypes.of(target) {
             for_each_in_group(def, st, sub, &mut visit);
         }
     }
@@ -147,7 +147,7 @@ fn path_chaser_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCo
     if group_len(st, target) > 0 {
         group_into(def, st, target, group);
     } else {
-        for &sub in &def.types[target as usize].subtypes {
+        for &sub in def.subtypes.of(target) {
             group_into(def, st, sub, group);
         }
     }
