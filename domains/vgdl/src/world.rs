@@ -86,22 +86,26 @@ pub(crate) fn is_killed(st: &State, r: u32) -> bool {
 
 /// Appends type `t`'s own sprite group (static sprites first, then moving ones, each in creation order).
 pub(crate) fn group_into(def: &GameDef, st: &State, t: u16, out: &mut Vec<u32>) {
-    for_each_in_group(def, st, t, |i| out.push(i));
+    for_each_in_group(def, st, t, |i, _, _| out.push(i));
 }
 
-/// Calls `f` on each sprite of type `t`'s own group: its live static sprites, then its moving ones, each in
-/// creation order.
+/// Calls `f` on each sprite of type `t`'s own group with its top-left corner: its live static sprites,
+/// then its moving ones, each in creation order. The corner comes with the id because the callers that
+/// read it would otherwise tell static from moving sprites again for each one (`rect`).
 #[inline(always)]
-pub(crate) fn for_each_in_group(def: &GameDef, st: &State, t: u16, mut f: impl FnMut(u32)) {
+pub(crate) fn for_each_in_group(def: &GameDef, st: &State, t: u16, mut f: impl FnMut(u32, i32, i32)) {
     if st.static_live[t as usize] > 0 {
-        for k in def.static_off[t as usize]..def.static_off[t as usize + 1] {
-            if st.static_is_alive(k as usize) {
-                f(STATIC | k);
+        let (a, b) = (def.static_off[t as usize] as usize, def.static_off[t as usize + 1] as usize);
+        for (k, ss) in def.statics.iter().enumerate().take(b).skip(a) {
+            if st.static_is_alive(k) {
+                f(STATIC | k as u32, ss.x, ss.y);
             }
         }
     }
     for &i in st.of_type(t) {
-        f(i);
+        if let Some(s) = st.sprites.get(i as usize) {
+            f(i, s.x, s.y);
+        }
     }
 }
 

@@ -65,8 +65,7 @@ fn chaser_update_in<const CONT: bool>(
     let Scratch { targets, dirs, .. } = sc;
     targets.clear();
     let mut best = f64::MAX;
-    let mut visit = |j: u32| {
-        let (x, y, _, _) = rect(def, st, j);
+    let mut visit = |j: u32, x: i32, y: i32| {
         if los && !can_see(&me, x, y) {
             // LOSChaser: only what lies straight ahead along its last random move (nothing before one).
             return;
