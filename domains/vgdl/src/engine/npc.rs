@@ -188,7 +188,8 @@ fn spawn_point_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCo
         let s = &st.sprites[i as usize];
         (s.start, s.x, s.y, s.ori, props(def, s))
     };
-    if (start + tick) % p.cooldown == 0 && (roll as f64) < p.prob {
+    // The roll first: it rarely passes, and the cooldown test is a division.
+    if (roll as f64) < p.prob && (start + tick) % p.cooldown == 0 {
         for &t in types {
             let Some(n) = add_sprite(def, st, t, x as f64, y as f64, false) else { continue };
             st.sprites[i as usize].counter += 1;
