@@ -30,11 +30,9 @@ pub(super) fn mark_inert(def: &mut GameDef, rules: &Rules) {
             mark(def, &mut touched, t);
         }
     }
-    for (t, efs) in rules.eos_effects.iter().enumerate() {
-        if !efs.is_empty() {
-            mark(def, &mut touched, t as u16);
-        }
-    }
+    // EOS effects do not count: they run only on sprites outside the screen, and a level sprite of a type
+    // that passes the test below starts inside it and is never moved. Sprites such a type gets later are
+    // moving ones, which the EOS search still visits.
     for te in &rules.time_effects {
         if let Some(t) = te.itype {
             mark(def, &mut touched, t);
