@@ -41,14 +41,20 @@ pub(super) fn mark_inert(def: &mut GameDef, rules: &Rules) {
     let continuous = def.continuous;
     for (t, td) in def.types.iter_mut().enumerate() {
         // The continuous engine keeps every sprite in the state (sizes vary; wall effects move the second sprite).
+        // Passive and resource classes update by passive movement alone, which never moves a sprite that
+        // is not oriented or has no speed (a `speed` of -1 is read as 1).
+        let p = &td.props;
+        let never_moves = p.is_static || p.only_active || !p.is_oriented || td.template.speed == 0.0;
         td.inert = !continuous
             && !touched[t]
             && td.template.ttl < 0
-            && matches!(
-                td.class,
-                Some(SpriteClass::Immovable | SpriteClass::Door | SpriteClass::Portal | SpriteClass::Conveyor)
-            )
-            && td.props.is_static;
+            && match td.class {
+                Some(SpriteClass::Immovable | SpriteClass::Door | SpriteClass::Portal | SpriteClass::Conveyor) => {
+                    p.is_static
+                }
+                Some(SpriteClass::Passive | SpriteClass::Resource | SpriteClass::ResourcePack) => never_moves,
+                _ => false,
+            };
         td.sprite_loop = match td.class {
             _ if continuous || td.props.cont.on => SpriteLoop::General,
             Some(c) if c.updates_base_only() => SpriteLoop::Passive,
