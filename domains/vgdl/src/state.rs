@@ -143,6 +143,13 @@ pub enum Winner {
     Loses,
 }
 
+/// The bit of type `t` in a type mask: types share bits beyond 64, so a clear bit is certain and a set one
+/// is not.
+#[inline]
+pub(crate) fn type_bit(t: u16) -> u64 {
+    1u64 << (t % 64)
+}
+
 /// The whole per-episode state of a VGDL game.
 #[derive(Debug, Default)]
 pub struct State {
@@ -187,6 +194,11 @@ pub struct State {
     pub(crate) static_killed: Vec<u64>,
     /// Static sprites still alive, per type.
     pub(crate) static_live: Vec<u32>,
+    /// The [`type_bit`]s of the types with sprites in their lists (killed ones included until the end of
+    /// the tick): exact after [`State::rebuild_order`], and [`State::push_sprite`] adds its type's.
+    pub(crate) live_types: u64,
+    /// The [`type_bit`]s of the types with live static sprites ([`State::set_static_types`]).
+    pub(crate) static_types: u64,
     /// Receives writes aimed at a static sprite (none happen for types the compiler marks static).
     pub(crate) dummy: Sprite,
     /// One bit per type with a `ContProps::template_bit`: GVGAI has created one (its template). The first
@@ -232,6 +244,8 @@ impl Clone for State {
             static_alive,
             static_killed,
             static_live,
+            live_types,
+            static_types,
             dummy: _,
             templated,
             res,
@@ -257,6 +271,8 @@ impl Clone for State {
         self.static_alive.clone_from(static_alive);
         self.static_killed.clone_from(static_killed);
         self.static_live.clone_from(static_live);
+        self.live_types = *live_types;
+        self.static_types = *static_types;
         self.templated = *templated;
         self.res.clone_from(res);
         self.nres = *nres;
@@ -310,6 +326,22 @@ impl State {
             off[t] = off[t - 1];
         }
         off[0] = 0;
+        self.live_types = 0;
+        for (t, w) in off.windows(2).enumerate() {
+            if w[1] > w[0] {
+                self.live_types |= type_bit(t as u16);
+            }
+        }
+    }
+
+    /// Recomputes [`State::static_types`] from the per-type counts of live static sprites.
+    pub(crate) fn set_static_types(&mut self) {
+        self.static_types = 0;
+        for (t, &n) in self.static_live.iter().enumerate() {
+            if n > 0 {
+                self.static_types |= type_bit(t as u16);
+            }
+        }
     }
 
     /// Appends a sprite and files it at the end of its type's list.
@@ -320,6 +352,7 @@ impl State {
         self.res.extend(std::iter::repeat_n(i32::MIN, self.nres));
         let at = self.type_off[t + 1] as usize;
         self.order.insert(at, idx);
+        self.live_types |= type_bit(t as u16);
         for off in &mut self.type_off[t + 1..] {
             *off += 1;
         }

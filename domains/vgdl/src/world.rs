@@ -232,6 +232,7 @@ pub(crate) fn clear_all(def: &GameDef, st: &mut State) {
         return;
     }
     st.any_killed = false;
+    let mut statics_killed = false;
     for wi in 0..st.static_killed.len() {
         let killed = st.static_killed[wi] & st.static_alive[wi];
         if killed == 0 {
@@ -246,6 +247,10 @@ pub(crate) fn clear_all(def: &GameDef, st: &mut State) {
         }
         st.static_alive[wi] &= !killed;
         st.static_killed[wi] = 0;
+        statics_killed = true;
+    }
+    if statics_killed {
+        st.set_static_types();
     }
     // Sprites before the first killed one keep their slots: compaction starts there.
     let Some(first) = st.sprites.iter().position(|s| s.has(Sprite::KILLED)) else { return };

@@ -5,8 +5,9 @@ use crate::classes::SpriteClass;
 use crate::def::{GameDef, SpriteLoop};
 use crate::effects::Rules;
 
-/// Marks types whose sprites provably never change: static classes with no timer whose sprites no effect
-/// moves or modifies (only kills or reads). Their level sprites become `StaticSprite`s.
+/// Marks types whose sprites provably never change: static classes, and passive or resource ones that never
+/// move by themselves, with no timer, whose sprites no effect moves or modifies (only kills or reads; EOS
+/// effects never reach them). Their level sprites become `StaticSprite`s, outside the state.
 pub(super) fn mark_inert(def: &mut GameDef, rules: &Rules) {
     let mut touched = vec![false; def.types.len()];
     let mark = |def: &GameDef, touched: &mut Vec<bool>, t: u16| {

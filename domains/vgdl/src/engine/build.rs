@@ -163,5 +163,6 @@ pub(crate) fn split_statics(def: &mut GameDef, st: &mut State) {
     }
     st.static_killed = vec![0; words];
     st.static_live = (0..ntypes).map(|t| def.static_off[t + 1] - def.static_off[t]).collect();
+    st.set_static_types();
     def.statics = statics;
 }

@@ -124,10 +124,7 @@ impl MaskCache {
 }
 
 /// The occupancy bit of type `t`.
-#[inline]
-pub(super) fn type_bit(t: u16) -> u64 {
-    1u64 << (t % 64)
-}
+pub(super) use crate::state::type_bit;
 
 #[cfg(test)]
 mod tests {

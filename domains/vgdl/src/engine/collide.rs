@@ -126,7 +126,7 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
         return;
     }
     let plan = &def.lines;
-    let mut live = Live::of(st, plan.exact);
+    let live = Live::of(plan);
     touch.begin(def, st, &live, masks, sweep);
     for line in &plan.lines {
         let (a, b, e) = (line.a, line.b, line.effect);
@@ -203,7 +203,6 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                     let before = touch.valid.then(|| Touch::before(st, s1, s2));
                     st.score += run(def, rules, st, rng, group, e, s1, s2);
                     sw.dirty = true;
-                    live.created(st, created);
                     if let Some(before) = before {
                         touch.changed(def, st, masks, before, moves_others, created);
                     }

@@ -69,62 +69,42 @@ pub(crate) fn plan(def: &GameDef, rules: &Rules) -> LinePlan {
     plan
 }
 
-/// The type bits of the types with sprites as pair effects start: a superset of the types with sprites at
-/// any point of them, once [`Live::created`] has seen each effect's new sprites (nothing leaves a type's
-/// list or the static counts before the end of the tick). With shared bits (more than 64 types) a set bit
-/// is confirmed from the state.
+/// Which types have sprites, from the state's type bits ([`State::live_types`], [`State::static_types`],
+/// kept as sprites are created and removed). With shared bits (more than 64 types) a set bit is confirmed
+/// from the state's lists.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Live {
-    /// Types with moving sprites (killed ones included until the end of the tick).
-    moving: u64,
-    /// Types with live static sprites.
-    statics: u64,
     /// [`LinePlan::exact`].
     exact: bool,
 }
 
 impl Live {
-    /// The live types of `st` now.
-    pub(crate) fn of(st: &State, exact: bool) -> Live {
-        let (mut moving, mut statics) = (0, 0);
-        for (t, w) in st.type_off.windows(2).enumerate() {
-            let bit = type_bit(t as u16);
-            // Without a branch per type: which types have sprites changes from tick to tick.
-            moving |= bit & 0u64.wrapping_sub(u64::from(w[1] > w[0]));
-            statics |= bit & 0u64.wrapping_sub(u64::from(st.static_live.get(t).is_some_and(|&n| n > 0)));
-        }
-        Live { moving, statics, exact }
+    /// The view for a game whose plan is `plan`.
+    pub(crate) fn of(plan: &LinePlan) -> Live {
+        Live { exact: plan.exact }
     }
 
     /// Whether a type of `subs` (whose bits are `bits`) has moving sprites in its list.
     #[inline]
     pub(crate) fn any_moving(&self, st: &State, bits: u64, subs: &[u16]) -> bool {
-        self.moving & bits != 0 && (self.exact || subs.iter().any(|&t| st.type_len(t) > 0))
+        st.live_types & bits != 0 && (self.exact || subs.iter().any(|&t| st.type_len(t) > 0))
     }
 
     /// Whether a type of `subs` (whose bits are `bits`) has live static sprites.
     #[inline]
     pub(crate) fn any_static(&self, st: &State, bits: u64, subs: &[u16]) -> bool {
-        self.statics & bits != 0 && (self.exact || subs.iter().any(|&t| st.static_live[t as usize] > 0))
+        st.static_types & bits != 0 && (self.exact || subs.iter().any(|&t| st.static_live[t as usize] > 0))
     }
 
     /// The moving bits, when every type has a bit of its own (bit `t` is type `t`).
     #[inline]
-    pub(crate) fn exact_moving(&self) -> Option<u64> {
-        self.exact.then_some(self.moving)
+    pub(crate) fn exact_moving(&self, st: &State) -> Option<u64> {
+        self.exact.then_some(st.live_types)
     }
 
     /// Whether type `t` has moving sprites in its list.
     #[inline]
     pub(crate) fn has_moving(&self, st: &State, t: u16) -> bool {
-        self.moving & type_bit(t) != 0 && (self.exact || st.type_len(t) > 0)
-    }
-
-    /// Adds the types of the sprites from index `from` on (those an effect just created).
-    #[inline]
-    pub(crate) fn created(&mut self, st: &State, from: usize) {
-        for s in st.sprites.get(from..).unwrap_or(&[]) {
-            self.moving |= type_bit(s.ty);
-        }
+        st.live_types & type_bit(t) != 0 && (self.exact || st.type_len(t) > 0)
     }
 }

@@ -178,7 +178,7 @@ impl Touch {
                 cross_pairs(st, la, lb, keys, &mut hit);
             }
         };
-        match live.exact_moving() {
+        match live.exact_moving(st) {
             // Bit `t` is type `t`: the paired types with sprites, and their partners with sprites from
             // themselves up, without a test per type (the order of the pairs does not matter: they only OR).
             Some(moving) => {
