@@ -305,7 +305,8 @@ pub struct GameDef {
     pub leaf_order: Vec<u16>,
     /// Terminations in file order.
     pub terminations: Vec<TermDef>,
-    /// Resource type ids that sprites may hold, ascending (index = slot in [`Sprite::res`]).
+    /// Resource type ids that sprites may hold, ascending (index = slot in a sprite's row of the state's
+    /// resource table).
     pub resource_slots: Vec<u16>,
     /// Slot of each type id in `resource_slots`, or `NO_RES`.
     pub resource_slot_of: Vec<u8>,

@@ -1,10 +1,10 @@
-//! The pair lines as the collision search reads them every tick, laid out once per game, and which types
-//! have sprites as pair effects start.
+//! The pair lines as the collision search reads them every tick, laid out once per game, and the view of
+//! which types have sprites ([`Live`], over the state's type bits).
 //!
 //! Most lines of a tick find no first or no second sprite (transformed-into types, spent spawners, bullets
 //! not yet fired), and deciding so from the type definitions costs a few cache lines per line: each type's
 //! definition and its subtype list live apart. Here each line carries its types' bits (their subtypes are
-//! in `GameDef::subtypes`), so a line with no live type on either side is passed over in a few loads.
+//! in `GameDef::subtypes`), so a line with no live type on either side is passed over in two tests.
 
 use super::cells::type_bit;
 use crate::def::GameDef;
@@ -40,8 +40,8 @@ pub(crate) struct PairLine {
 pub(crate) struct LinePlan {
     /// The lines' effects in search order.
     pub(crate) lines: Vec<PairLine>,
-    /// Whether every type has a bit of its own (at most 64 types), so that a type bit set in [`Live`]
-    /// means that type has sprites; with more types, bits are shared and only their absence is certain.
+    /// Whether every type has a bit of its own (at most 64 types), so that a set bit of the state's type
+    /// bits means that type has sprites; with more types, bits are shared and only their absence is certain.
     pub(crate) exact: bool,
 }
 
