@@ -184,6 +184,11 @@ impl SubtypeTable {
         self.list.get(range.0 as usize..range.1 as usize).unwrap_or(&[])
     }
 
+    /// The [`type_bit`](crate::state::type_bit)s of type `t`'s subtypes.
+    pub(crate) fn bits(&self, t: u16) -> u64 {
+        self.of(t).iter().fold(0, |m, &s| m | crate::state::type_bit(s))
+    }
+
     /// Whether type `t`'s class is an avatar class.
     #[inline]
     pub(crate) fn is_avatar(&self, t: u16) -> bool {

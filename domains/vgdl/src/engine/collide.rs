@@ -8,7 +8,6 @@ use rand::RngCore;
 
 use super::Scratch;
 use super::cells::{MaskCache, clamped_cells, static_mask_of, type_bit};
-use super::lines::Live;
 use super::touch::{Touch, sweep_key, sweep_x};
 use crate::def::GameDef;
 use crate::effects::{Exec, Rules};
@@ -126,8 +125,7 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
         return;
     }
     let plan = &def.lines;
-    let live = Live::of(plan);
-    touch.begin(def, st, &live, masks, sweep);
+    touch.begin(def, st, masks, sweep);
     for line in &plan.lines {
         let (a, b, e) = (line.a, line.b, line.effect);
         if !st.shields.is_empty() && st.shields.contains(&(a, b, line.name_id)) {
@@ -137,12 +135,12 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
         // live bits say so in a test or two.
         let (subs_a, subs_b) = (def.subtypes.slice(line.subs_a), def.subtypes.slice(line.subs_b));
         let (first_moving, first_static) =
-            (live.any_moving(st, line.types_a, subs_a), live.any_static(st, line.types_a, subs_a));
+            (plan.any_moving(st, line.types_a, subs_a), plan.any_static(st, line.types_a, subs_a));
         if !first_moving && !first_static {
             continue;
         }
         let (second_moving, any_static) =
-            (live.any_moving(st, line.types_b, subs_b), live.any_static(st, line.types_b, subs_b));
+            (plan.any_moving(st, line.types_b, subs_b), plan.any_static(st, line.types_b, subs_b));
         if !second_moving && !any_static {
             continue;
         }

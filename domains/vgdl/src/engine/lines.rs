@@ -1,5 +1,5 @@
-//! The pair lines as the collision search reads them every tick, laid out once per game, and the view of
-//! which types have sprites ([`Live`], over the state's type bits).
+//! The pair lines as the collision search reads them every tick, laid out once per game, and which of
+//! their types have sprites (from the state's type bits).
 //!
 //! Most lines of a tick find no first or no second sprite (transformed-into types, spent spawners, bullets
 //! not yet fired), and deciding so from the type definitions costs a few cache lines per line: each type's
@@ -48,9 +48,8 @@ pub(crate) struct LinePlan {
 /// Lays the pair lines out for the search.
 pub(crate) fn plan(def: &GameDef, rules: &Rules) -> LinePlan {
     let mut plan = LinePlan { exact: def.types.len() <= 64, ..LinePlan::default() };
-    let bits = |t: u16| def.subtypes.of(t).iter().fold(0, |m, &s| m | type_bit(s));
     for (a, b, efs) in &rules.pairs {
-        let (types_a, types_b) = (bits(*a), bits(*b));
+        let (types_a, types_b) = (def.subtypes.bits(*a), def.subtypes.bits(*b));
         for &e in efs {
             let ef = &rules.effects[e];
             plan.lines.push(PairLine {
@@ -69,34 +68,21 @@ pub(crate) fn plan(def: &GameDef, rules: &Rules) -> LinePlan {
     plan
 }
 
-/// Which types have sprites, from the state's type bits ([`State::live_types`], [`State::static_types`],
-/// kept as sprites are created and removed). With shared bits (more than 64 types) a set bit is confirmed
-/// from the state's lists.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Live {
-    /// [`LinePlan::exact`].
-    exact: bool,
-}
-
-impl Live {
-    /// The view for a game whose plan is `plan`.
-    pub(crate) fn of(plan: &LinePlan) -> Live {
-        Live { exact: plan.exact }
-    }
-
-    /// Whether a type of `subs` (whose bits are `bits`) has moving sprites in its list.
+impl LinePlan {
+    /// Whether a type of `subs` (whose bits are `bits`) has moving sprites in its list, from the state's
+    /// [`State::live_types`] (confirmed from the lists when bits are shared).
     #[inline]
     pub(crate) fn any_moving(&self, st: &State, bits: u64, subs: &[u16]) -> bool {
         st.live_types & bits != 0 && (self.exact || subs.iter().any(|&t| st.type_len(t) > 0))
     }
 
-    /// Whether a type of `subs` (whose bits are `bits`) has live static sprites.
+    /// Whether a type of `subs` (whose bits are `bits`) has live static sprites ([`State::static_types`]).
     #[inline]
     pub(crate) fn any_static(&self, st: &State, bits: u64, subs: &[u16]) -> bool {
         st.static_types & bits != 0 && (self.exact || subs.iter().any(|&t| st.static_live[t as usize] > 0))
     }
 
-    /// The moving bits, when every type has a bit of its own (bit `t` is type `t`).
+    /// The state's moving bits, when every type has a bit of its own (bit `t` is type `t`).
     #[inline]
     pub(crate) fn exact_moving(&self, st: &State) -> Option<u64> {
         self.exact.then_some(st.live_types)
@@ -106,5 +92,80 @@ impl Live {
     #[inline]
     pub(crate) fn has_moving(&self, st: &State, t: u16) -> bool {
         st.live_types & type_bit(t) != 0 && (self.exact || st.type_len(t) > 0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::rngs::SmallRng;
+    use rand::{Rng, SeedableRng};
+    use rhea_core::Game;
+
+    use crate::state::{State, type_bit};
+    use crate::{PAPER_GAMES, VgdlGame};
+
+    fn load(name: &str, level: usize) -> VgdlGame {
+        let dir = std::path::Path::new(crate::BUNDLED_GAMES_DIR);
+        let text = std::fs::read_to_string(dir.join(format!("{name}.txt"))).unwrap();
+        let lt = std::fs::read_to_string(dir.join(format!("{name}_lvl{level}.txt"))).unwrap();
+        VgdlGame::from_sources(&text, name, &lt, name).unwrap()
+    }
+
+    /// The bits the lines skip on, recomputed from the lists and counts.
+    fn expected_bits(st: &State) -> (u64, u64) {
+        let moving = st.type_off.windows(2).enumerate().filter(|(_, w)| w[1] > w[0]);
+        let statics = st.static_live.iter().enumerate().filter(|(_, n)| **n > 0);
+        (moving.fold(0, |m, (t, _)| m | type_bit(t as u16)), statics.fold(0, |m, (t, _)| m | type_bit(t as u16)))
+    }
+
+    /// The state's type bits are exactly the types with sprites in their lists and with live static
+    /// sprites, after every tick of random play on every level of the 20 games and in every copy.
+    #[test]
+    fn the_type_bits_follow_the_sprites() {
+        let mut ticks = 0;
+        let mut changes = 0;
+        for name in PAPER_GAMES {
+            for level in 0..5 {
+                let game = load(name, level);
+                let mut rng = SmallRng::seed_from_u64(level as u64);
+                let mut s = game.initial_state(&mut rng);
+                let mut last = (s.live_types, s.static_types);
+                for _ in 0..300 {
+                    if game.is_over(&s) {
+                        break;
+                    }
+                    let legal = game.legal_actions(&s);
+                    let a = legal[rng.random_range(0..legal.len())];
+                    game.advance(&mut s, a, &mut rng);
+                    let copy = s.clone();
+                    assert_eq!((s.live_types, s.static_types), expected_bits(&s), "{name} level {level}");
+                    assert_eq!((copy.live_types, copy.static_types), (s.live_types, s.static_types));
+                    changes += usize::from((s.live_types, s.static_types) != last);
+                    last = (s.live_types, s.static_types);
+                    ticks += 1;
+                }
+            }
+        }
+        // The bits must change as sprites come and go, or the test says nothing.
+        assert!(ticks > 20_000 && changes > 500, "{ticks} ticks, {changes} changes of the bits");
+    }
+
+    /// Scenery that never moves leaves the state: an immovable type whose only effect is an EOS one
+    /// (seaquest's surface, GVGAI's sky) and resources that are not oriented and that no effect moves
+    /// (roguelike's coins and potions, hungrybirds' worms) are static sprites of the definition.
+    #[test]
+    fn scenery_that_never_moves_is_static() {
+        let games = [("seaquest", &["surface"][..]), ("roguelike", &["coin", "potion"]), ("hungrybirds", &["worm"])];
+        for (name, types) in games {
+            let game = load(name, 0);
+            let def = game.def();
+            let initial = game.initial_state(&mut SmallRng::seed_from_u64(0));
+            for ty in types {
+                let t = def.types.iter().position(|td| td.name == *ty).unwrap();
+                assert!(def.types[t].inert, "{name}: {ty} is not static");
+                assert!(def.statics.iter().any(|s| s.ty as usize == t), "{name}: no static {ty} in level 0");
+                assert!(initial.sprites.iter().all(|s| s.ty as usize != t), "{name}: {ty} is still in the state");
+            }
+        }
     }
 }

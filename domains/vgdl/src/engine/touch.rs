@@ -15,8 +15,6 @@ use crate::def::GameDef;
 use crate::effects::Rules;
 use crate::state::{NONE, STATIC, State};
 
-use super::lines::Live;
-
 /// Beyond this many changed or created sprites in a tick, the masks are given up for the rest of it
 /// (each refresh searches the sprite's partners, dearer than the old search when effects are many).
 const REFRESH_MAX: usize = 16;
@@ -58,7 +56,7 @@ pub(crate) fn plan(def: &GameDef, rules: &Rules) -> TouchPlan {
     plan.partners = vec![Vec::new(); def.types.len()];
     plan.is_masked = vec![false; def.types.len()];
     for (a, b, _) in &rules.pairs {
-        let (subs_a, subs_b) = (&def.types[*a as usize].subtypes, &def.types[*b as usize].subtypes);
+        let (subs_a, subs_b) = (def.subtypes.of(*a), def.subtypes.of(*b));
         for &ta in subs_a {
             for &tb in subs_b {
                 if !plan.partners[ta as usize].contains(&tb) {
@@ -68,7 +66,7 @@ pub(crate) fn plan(def: &GameDef, rules: &Rules) -> TouchPlan {
                     }
                 }
             }
-            plan.paired |= type_bit(ta) | subs_b.iter().fold(0, |m, &tb| m | type_bit(tb));
+            plan.paired |= type_bit(ta) | def.subtypes.bits(*b);
             if subs_b.iter().any(|&tb| has_statics(tb)) && !plan.is_masked[ta as usize] {
                 plan.is_masked[ta as usize] = true;
                 plan.masked.push(ta);
@@ -108,7 +106,7 @@ impl Touch {
     /// many effects run), so each thread measures it: over a window of ticks, the masks stay on while
     /// they save at least [`PAY_RATIO`] searches per search or refresh they cost, else they are off for
     /// [`OFF_TICKS`] ticks and measured again. The choice changes only the work, never a result.
-    pub(super) fn begin(&mut self, def: &GameDef, st: &State, live: &Live, masks: &mut MaskCache, keys: &mut Vec<u64>) {
+    pub(super) fn begin(&mut self, def: &GameDef, st: &State, masks: &mut MaskCache, keys: &mut Vec<u64>) {
         if self.uid != def.mask_uid {
             (self.uid, self.ticks, self.skips, self.searches, self.off) = (def.mask_uid, 0, 0, 0, 0);
         }
@@ -123,7 +121,7 @@ impl Touch {
             self.valid = false;
             return;
         }
-        self.build(def, st, live, masks, keys);
+        self.build(def, st, masks, keys);
         self.ticks += 1;
         if self.ticks == WINDOW {
             if self.skips < PAY_RATIO * self.searches {
@@ -135,7 +133,8 @@ impl Touch {
 
     /// Builds the masks for the state as pair effects start. `keys` is scratch space for the sweeps.
     #[inline(never)]
-    fn build(&mut self, def: &GameDef, st: &State, live: &Live, masks: &mut MaskCache, keys: &mut Vec<u64>) {
+    fn build(&mut self, def: &GameDef, st: &State, masks: &mut MaskCache, keys: &mut Vec<u64>) {
+        let lines = &def.lines;
         let n = st.sprites.len();
         self.bits.clear();
         self.bits.resize(n, 0);
@@ -178,7 +177,7 @@ impl Touch {
                 cross_pairs(st, la, lb, keys, &mut hit);
             }
         };
-        match live.exact_moving(st) {
+        match lines.exact_moving(st) {
             // Bit `t` is type `t`: the paired types with sprites, and their partners with sprites from
             // themselves up, without a test per type (the order of the pairs does not matter: they only OR).
             Some(moving) => {
@@ -196,11 +195,11 @@ impl Touch {
             }
             None => {
                 for ta in 0..def.types.len() as u16 {
-                    if !live.has_moving(st, ta) {
+                    if !lines.has_moving(st, ta) {
                         continue;
                     }
                     for &tb in &plan.partners[ta as usize] {
-                        if tb >= ta && live.has_moving(st, tb) {
+                        if tb >= ta && lines.has_moving(st, tb) {
                             pair(ta, tb);
                         }
                     }
