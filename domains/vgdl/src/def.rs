@@ -356,6 +356,8 @@ pub struct GameDef {
     pub(crate) subtypes: SubtypeTable,
     /// The grid pair lines laid out for the collision search (`engine::lines`).
     pub(crate) lines: crate::engine::LinePlan,
+    /// What each termination counts, laid out for the end of every tick (`engine::terminate`).
+    pub(crate) counted: Vec<crate::engine::Counted>,
     /// Column of each pixel x in `0..screen width` (`x / block_size`), built with `static_cell_types`: a
     /// rectangle's cells clamped into the grid are two table loads per axis instead of divisions.
     pub col_of: Vec<u16>,

@@ -185,6 +185,7 @@ pub(crate) fn compile(ast: &GameAst, level: &LevelText, diag: &mut Diag) -> Resu
         mask_uid: 0,
         touch: Default::default(),
         lines: Default::default(),
+        counted: Vec::new(),
         subtypes: Default::default(),
         col_of: Vec::new(),
         row_of: Vec::new(),
@@ -192,6 +193,7 @@ pub(crate) fn compile(ast: &GameAst, level: &LevelText, diag: &mut Diag) -> Resu
         continuous,
     };
     def.subtypes = crate::def::SubtypeTable::of_types(&def.types);
+    def.counted = crate::engine::plan_counts(&def);
     inert::mark_inert(&mut def, &rules);
     Ok((def, rules))
 }

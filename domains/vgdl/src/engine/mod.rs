@@ -23,6 +23,7 @@ use rand::RngCore;
 
 pub(crate) use build::{initial_state, split_statics};
 pub(crate) use lines::{LinePlan, plan as plan_lines};
+pub(crate) use terminate::{Counted, plan as plan_counts};
 pub(crate) use touch::{TouchPlan, plan as plan_touch};
 
 use crate::actions;

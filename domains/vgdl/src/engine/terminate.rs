@@ -8,20 +8,69 @@
 //! a fresh JVM). Counters listed after their StopCounter are exact in any case.
 
 use crate::def::{GameDef, TermKind};
-use crate::state::{NONE, State, Winner};
+use crate::state::{NONE, Sprite, State, Winner};
 use crate::world::{group_len, live_count};
 
+/// The types one termination counts, laid out once per game (`GameDef::counted`, one per termination):
+/// the subtypes of each counted type in one list, an avatar type's apart because its disabled sprites do
+/// not count. A type listed twice (through two counted types) counts twice, as GVGAI's sum does.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Counted {
+    /// Subtypes whose live count is their list's length plus their live statics.
+    others: Vec<u16>,
+    /// Avatar subtypes, whose disabled sprites are left out.
+    avatars: Vec<u16>,
+}
+
+/// The counted subtypes of each of the game's terminations (empty for those that count through
+/// [`live_count`] or not at all).
+pub(crate) fn plan(def: &GameDef) -> Vec<Counted> {
+    def.terminations
+        .iter()
+        .map(|term| {
+            let itypes: &[u16] = match &term.kind {
+                TermKind::SpriteCounter { itype } | TermKind::SpriteCounterMore { itype } => {
+                    std::slice::from_ref(itype)
+                }
+                TermKind::MultiSpriteCounter { itypes, .. } | TermKind::StopCounter { itypes, .. } => itypes,
+                TermKind::MultiSpriteCounterSubTypes { .. } | TermKind::Timeout => &[],
+            };
+            let mut c = Counted::default();
+            for &t in itypes {
+                for &sub in def.subtypes.of(t) {
+                    if def.subtypes.is_avatar(sub) { c.avatars.push(sub) } else { c.others.push(sub) }
+                }
+            }
+            c
+        })
+        .collect()
+}
+
+/// The summed [`live_count`] of the types `c` lists.
+#[inline]
+fn count(st: &State, c: &Counted) -> i32 {
+    let mut n = 0;
+    for &t in &c.others {
+        n += st.type_len(t) as i32 + st.static_live[t as usize] as i32;
+    }
+    for &t in &c.avatars {
+        let live = st.of_type(t).iter().filter(|&&i| !st.sprites[i as usize].has(Sprite::DISABLED)).count();
+        n += live as i32 + st.static_live[t as usize] as i32;
+    }
+    n
+}
+
 pub(super) fn termination_handling(def: &GameDef, st: &mut State) {
-    for term in &def.terminations {
+    for (term, counted) in def.terminations.iter().zip(&def.counted) {
         if st.ended {
             break;
         }
         let may_end = !st.cannot_end;
         let done = match &term.kind {
-            TermKind::SpriteCounter { itype } => may_end && live_count(def, st, *itype) <= term.limit,
-            TermKind::SpriteCounterMore { itype } => may_end && live_count(def, st, *itype) >= term.limit,
-            TermKind::MultiSpriteCounter { itypes, min } => {
-                let n: i32 = itypes.iter().map(|&t| live_count(def, st, t)).sum();
+            TermKind::SpriteCounter { .. } => may_end && count(st, counted) <= term.limit,
+            TermKind::SpriteCounterMore { .. } => may_end && count(st, counted) >= term.limit,
+            TermKind::MultiSpriteCounter { min, .. } => {
+                let n = count(st, counted);
                 may_end && (n == term.limit || (*min && n > term.limit))
             }
             TermKind::MultiSpriteCounterSubTypes { itype, subtypes } => {
@@ -37,8 +86,8 @@ pub(super) fn termination_handling(def: &GameDef, st: &mut State) {
                         == *subtypes
             }
             TermKind::Timeout => st.tick >= term.limit,
-            TermKind::StopCounter { itypes, min } => {
-                let n: i32 = itypes.iter().map(|&t| live_count(def, st, t)).sum();
+            TermKind::StopCounter { min, .. } => {
+                let n = count(st, counted);
                 st.cannot_end = if *min { n > term.limit } else { n == term.limit };
                 false
             }
