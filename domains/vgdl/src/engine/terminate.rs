@@ -8,7 +8,7 @@
 //! a fresh JVM). Counters listed after their StopCounter are exact in any case.
 
 use crate::def::{GameDef, TermKind};
-use crate::state::{NONE, Sprite, State, Winner};
+use crate::state::{NONE, Sprite, State, Winner, type_bit};
 use crate::world::{group_len, live_count};
 
 /// The types one termination counts, laid out once per game (`GameDef::counted`, one per termination):
@@ -20,6 +20,11 @@ pub(crate) struct Counted {
     others: Vec<u16>,
     /// Avatar subtypes, whose disabled sprites are left out.
     avatars: Vec<u16>,
+    /// The [`type_bit`]s of all of them.
+    bits: u64,
+    /// Whether `bits` tell if any is alive: at most 64 types (one bit each), and no avatar type (whose
+    /// disabled sprites stay in its list).
+    by_bits: bool,
 }
 
 /// The counted subtypes of each of the game's terminations (empty for those that count through
@@ -41,9 +46,18 @@ pub(crate) fn plan(def: &GameDef) -> Vec<Counted> {
                     if def.subtypes.is_avatar(sub) { c.avatars.push(sub) } else { c.others.push(sub) }
                 }
             }
+            c.bits = c.others.iter().chain(&c.avatars).fold(0, |m, &t| m | type_bit(t));
+            c.by_bits = def.types.len() <= 64 && c.avatars.is_empty();
             c
         })
         .collect()
+}
+
+/// Whether any of the types `c` lists has a live sprite (`count(st, c) > 0`). At the end of a tick the
+/// state's type bits are exact (the kill list has been cleared and the lists rebuilt), so one test does.
+#[inline]
+fn any(st: &State, c: &Counted) -> bool {
+    if c.by_bits { (st.live_types | st.static_types) & c.bits != 0 } else { count(st, c) > 0 }
 }
 
 /// The summed [`live_count`] of the types `c` lists.
@@ -54,8 +68,10 @@ fn count(st: &State, c: &Counted) -> i32 {
         n += st.type_len(t) as i32 + st.static_live[t as usize] as i32;
     }
     for &t in &c.avatars {
-        let live = st.of_type(t).iter().filter(|&&i| !st.sprites[i as usize].has(Sprite::DISABLED)).count();
-        n += live as i32 + st.static_live[t as usize] as i32;
+        n += st.static_live[t as usize] as i32;
+        for &i in st.of_type(t) {
+            n += i32::from(!st.sprites[i as usize].has(Sprite::DISABLED));
+        }
     }
     n
 }
@@ -67,8 +83,11 @@ pub(super) fn termination_handling(def: &GameDef, st: &mut State) {
         }
         let may_end = !st.cannot_end;
         let done = match &term.kind {
+            // A limit of 0 (most games' counters) asks only whether any is alive.
+            TermKind::SpriteCounter { .. } if term.limit == 0 => may_end && !any(st, counted),
             TermKind::SpriteCounter { .. } => may_end && count(st, counted) <= term.limit,
             TermKind::SpriteCounterMore { .. } => may_end && count(st, counted) >= term.limit,
+            TermKind::MultiSpriteCounter { min: false, .. } if term.limit == 0 => may_end && !any(st, counted),
             TermKind::MultiSpriteCounter { min, .. } => {
                 let n = count(st, counted);
                 may_end && (n == term.limit || (*min && n > term.limit))
