@@ -91,7 +91,7 @@ pub use game::{Category, LoadOptions, Observed, SpriteView, VgdlGame};
 pub use heuristic::SimpleState;
 pub use state::{Sprite, State, Winner};
 pub use trace::Tracer;
-pub use values::Dir;
+pub use values::{Dir, Step};
 
 /// The 20 games of the seeding paper (Gaina, Lucas, Perez-Liebana, CEC 2017), by their GVGAI file names.
 pub const PAPER_GAMES: [&str; 20] = [

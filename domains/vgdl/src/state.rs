@@ -3,7 +3,7 @@
 //! Nothing here owns a string, a box or a reference-counted pointer, and [`State::clone_from`] into a warm
 //! state copies vectors into their existing capacity, so copying a state allocates nothing once warm.
 
-use crate::values::Dir;
+use crate::values::{Dir, Step};
 
 /// The most distinct resource types a game may use (slots of a sprite's row in the state's resource table).
 pub const MAX_RESOURCES: usize = 12;
@@ -40,7 +40,7 @@ pub struct Sprite {
     /// Orientation.
     pub ori: Dir,
     /// RandomNPC's previous random move.
-    pub prev: Dir,
+    pub prev: Step,
     /// Cells per move (the type's `speed` until `setSpeedForAll` changes it).
     pub speed: f64,
     /// Ticks since the last move.
@@ -440,5 +440,17 @@ impl State {
     /// Static scenery lives in the game definition; use `VgdlGame::sprites` for everything.
     pub fn sprites(&self) -> &[Sprite] {
         &self.sprites
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Sprite;
+
+    /// Every state copy copies its sprites: the direction of the last move is a byte ([`crate::Step`]),
+    /// not two doubles, which keeps a sprite at 104 bytes (it was 120).
+    #[test]
+    fn a_sprite_stays_small() {
+        assert!(std::mem::size_of::<Sprite>() <= 104, "{} bytes", std::mem::size_of::<Sprite>());
     }
 }

@@ -12,6 +12,42 @@ pub struct Dir {
     pub y: f64,
 }
 
+/// A base direction or none, in one byte: what a sprite keeps of a move in [`Sprite::prev`]
+/// (RandomNPC's last random move, WizardAvatar's facing), which is only ever one of these. A sprite is
+/// copied with every state, so its fields are kept small.
+///
+/// [`Sprite::prev`]: crate::Sprite::prev
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Step {
+    /// No move yet.
+    #[default]
+    None,
+    /// [`Dir::UP`].
+    Up,
+    /// [`Dir::LEFT`].
+    Left,
+    /// [`Dir::DOWN`].
+    Down,
+    /// [`Dir::RIGHT`].
+    Right,
+}
+
+impl Step {
+    /// [`Dir::BASE`], in its order.
+    pub const BASE: [Step; 4] = [Step::Up, Step::Left, Step::Down, Step::Right];
+
+    /// The direction vector.
+    pub fn dir(self) -> Dir {
+        match self {
+            Step::None => Dir::NONE,
+            Step::Up => Dir::UP,
+            Step::Left => Dir::LEFT,
+            Step::Down => Dir::DOWN,
+            Step::Right => Dir::RIGHT,
+        }
+    }
+}
+
 impl Dir {
     /// No direction (GVGAI `DNONE`).
     pub const NONE: Dir = Dir { x: 0.0, y: 0.0 };

@@ -99,7 +99,7 @@ pub(super) fn build_type(
     if class == SpriteClass::WizardAvatar {
         // WizardAvatar's `last_block_time` (0) and `facing_dir` (right), kept in fields it has no other use for.
         tpl.start = 0;
-        tpl.prev = Dir::RIGHT;
+        tpl.prev = crate::values::Step::Right;
     }
     Ok(TypeDef {
         name: node.name,

@@ -11,7 +11,7 @@ use crate::jmath;
 use crate::physics::{Movement, action_dir, active_movement, update_passive};
 use crate::shooting::{has_ammo, shoot, shoot_along};
 use crate::state::{Sprite, State};
-use crate::values::Dir;
+use crate::values::{Dir, Step};
 use crate::world::{add_sprite, props};
 
 /// `Math.toRadians(180)`: GVGAI turns a heading around by adding it.
@@ -170,17 +170,18 @@ fn platformer(def: &GameDef, st: &mut State, i: u32, class: SpriteClass, dir: Di
             active_movement(def, s, Dir::DOWN, -1.0);
             let me = *s;
             for &t in &p.shoot_types {
-                let x = me.x as f64 + me.prev.x * me.lw as f64 * 1.2;
-                let y = me.y as f64 + me.prev.y * me.lh as f64;
+                let facing = me.prev.dir();
+                let x = me.x as f64 + facing.x * me.lw as f64 * 1.2;
+                let y = me.y as f64 + facing.y * me.lh as f64;
                 add_sprite(def, st, t, x, y, false);
             }
             st.sprites[i as usize].start = tick;
         }
         let s = &mut st.sprites[i as usize];
         if dir == Dir::LEFT {
-            s.prev = Dir::LEFT;
+            s.prev = Step::Left;
         } else if dir == Dir::RIGHT {
-            s.prev = Dir::RIGHT;
+            s.prev = Step::Right;
         }
     }
     st.sprites[i as usize].set(Sprite::ON_GROUND, false);

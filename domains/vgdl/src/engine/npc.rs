@@ -11,7 +11,7 @@ use crate::physics::{
     active_movement, base_update, grid_active_move, grid_base_update, grid_update_passive, pre_movement, update_passive,
 };
 use crate::state::{Sprite, State};
-use crate::values::Dir;
+use crate::values::{Dir, Step};
 use crate::world::{add_sprite, for_each_in_group, group_into, group_len, kill, props, rect};
 
 fn random_move(def: &GameDef, s: &mut Sprite, rng: &mut dyn RngCore) -> Dir {
@@ -23,12 +23,12 @@ fn random_move(def: &GameDef, s: &mut Sprite, rng: &mut dyn RngCore) -> Dir {
 fn random_dir(cons: i32, s: &mut Sprite, rng: &mut dyn RngCore) -> Dir {
     if s.counter < cons {
         s.counter += 1;
-        s.prev
+        s.prev.dir()
     } else {
-        let d = Dir::BASE[rng.java_next_int(4) as usize];
-        s.prev = d;
+        let k = rng.java_next_int(4) as usize;
+        s.prev = Step::BASE[k];
         s.counter = 0;
-        d
+        Dir::BASE[k]
     }
 }
 
@@ -115,22 +115,17 @@ fn chaser_update_in<const CONT: bool>(
 struct Seer {
     x: i32,
     y: i32,
-    prev: Dir,
+    prev: Step,
 }
 
 /// LOSChaser's `canSee`: the target is on its row or column, on the side of its last random move.
 fn can_see(me: &Seer, x: i32, y: i32) -> bool {
-    let d = me.prev;
-    if d == Dir::DOWN {
-        x == me.x && y >= me.y
-    } else if d == Dir::UP {
-        x == me.x && y <= me.y
-    } else if d == Dir::LEFT {
-        x <= me.x && y == me.y
-    } else if d == Dir::RIGHT {
-        x >= me.x && y == me.y
-    } else {
-        false
+    match me.prev {
+        Step::Down => x == me.x && y >= me.y,
+        Step::Up => x == me.x && y <= me.y,
+        Step::Left => x <= me.x && y == me.y,
+        Step::Right => x >= me.x && y == me.y,
+        Step::None => false,
     }
 }
 
