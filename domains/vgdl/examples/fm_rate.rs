@@ -3,7 +3,7 @@
 //! `cargo run --release -p rhea-vgdl --example fm_rate [DIR]` (DIR defaults to `$RHEA_GVGAI_DIR`, else the
 //! bundled games). With `FM_RATE_PASSES=N` it plays a fixed amount of work, for instruction counts under
 //! `valgrind --tool=callgrind` or `perf stat -e instructions`, which the machine's load does not change;
-//! `FM_RATE_GAMES=aliens,chopper` keeps only the named games. Criterion (`cargo bench -p rhea-benches --bench vgdl`) measures the same loop in wall-clock
+//! `FM_RATE_GAMES=aliens,chopper` keeps only the named games; `FM_RATE_FROM=N` measures on states from tick N of random episodes on. Criterion (`cargo bench -p rhea-benches --bench vgdl`) measures the same loop in wall-clock
 //! time; on a shared machine this CPU-time figure (from `/proc/thread-self/stat`, Linux) is the steadier one.
 
 use std::path::PathBuf;
@@ -34,6 +34,9 @@ fn main() {
         .map(PathBuf::from)
         .or_else(|| std::env::var_os("RHEA_GVGAI_DIR").map(PathBuf::from))
         .unwrap_or_else(|| PathBuf::from(rhea_vgdl::BUNDLED_GAMES_DIR));
+    // `FM_RATE_FROM=N` takes the states from tick N of random episodes on (busier states on games where
+    // sprites accumulate, like those a long study episode plays), instead of from the first tick.
+    let from: u64 = std::env::var("FM_RATE_FROM").ok().and_then(|v| v.parse().ok()).unwrap_or(0);
     let only: Option<Vec<String>> =
         std::env::var("FM_RATE_GAMES").ok().map(|v| v.split(',').map(|g| g.trim().to_string()).collect());
     println!("| game | copy+advance calls/s (CPU) | sprites copied |");
@@ -59,14 +62,23 @@ fn main() {
         let mut rng = SmallRng::seed_from_u64(7);
         let mut s = game.initial_state(&mut rng);
         let mut states: Vec<State> = Vec::new();
-        while states.len() < 256 {
+        // Random episodes that end before `from` are played again (a bounded number of ticks).
+        let mut budget = 256 + 10_000 * from.max(1);
+        while states.len() < 256 && budget > 0 {
+            budget -= 1;
             let legal = game.legal_actions(&s);
             let a = legal[rng.random_range(0..legal.len())];
             game.advance(&mut s, a, &mut rng);
             if game.is_over(&s) {
                 s = game.initial_state(&mut rng);
             }
-            states.push(s.clone());
+            if game.tick(&s) >= from {
+                states.push(s.clone());
+            }
+        }
+        if states.is_empty() {
+            eprintln!("skipping {name}: no random episode reached tick {from}");
+            continue;
         }
         let moving: usize = states.iter().map(|s| s.sprites().len()).sum::<usize>() / states.len();
         let mut scratch = states[0].clone();
