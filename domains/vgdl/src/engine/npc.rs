@@ -93,10 +93,23 @@ fn chaser_update_in<const CONT: bool>(
         if p.max_distance != -1.0 && dist > p.max_distance as f32 as f64 {
             continue;
         }
-        for d in Dir::BASE {
-            let nd = distance(CONT, (me.x + d.x as i32, me.y + d.y as i32), (tx, ty));
-            if (p.fleeing && dist < nd) || (!p.fleeing && dist > nd) {
-                dirs.push(d);
+        if CONT {
+            for d in Dir::BASE {
+                let nd = distance(CONT, (me.x + d.x as i32, me.y + d.y as i32), (tx, ty));
+                if (p.fleeing && dist < nd) || (!p.fleeing && dist > nd) {
+                    dirs.push(d);
+                }
+            }
+        } else {
+            // The city-block distance after a one-pixel step in each of `Dir::BASE` (up, left, down,
+            // right): shorter when the step is towards the target on its axis, longer otherwise (also
+            // when level with it on that axis), as the distances themselves compare.
+            let (dx, dy) = (tx - me.x, ty - me.y);
+            let closer = [dy < 0, dx < 0, dy > 0, dx > 0];
+            for (d, c) in Dir::BASE.into_iter().zip(closer) {
+                if c != p.fleeing {
+                    dirs.push(d);
+                }
             }
         }
     }
