@@ -6,6 +6,7 @@
 //! level is tested against the border cells nearest it, which is a superset of what it can touch.
 
 use crate::def::GameDef;
+use crate::state::State;
 
 /// The cells rectangle `r` covers, each end clamped into the level on its own: (x0, x1, y0, y1), inclusive,
 /// from the definition's pixel-to-cell tables. A rectangle partly or wholly outside the level maps to the
@@ -123,6 +124,65 @@ impl MaskCache {
     }
 }
 
+/// One type's moving sprites bucketed by the column of their left edge (clamped into the level), for the
+/// touch masks' pair tests: in the grid engine no sprite is wider than a cell, so a sprite can overlap
+/// only sprites whose column is its own or a neighbour, and a counting sort by column is several times
+/// cheaper than sorting by x (a stream of missiles against a few targets).
+#[derive(Default)]
+pub(super) struct Columns {
+    /// `items[off[c]..off[c + 1]]` are column `c`'s sprites.
+    off: Vec<u32>,
+    /// Positions in the bucketed list, column by column.
+    items: Vec<u32>,
+    /// The type bucketed now (the state does not change while the masks are built).
+    pub(super) of: Option<u16>,
+}
+
+impl Columns {
+    /// Buckets list `l` (type `t`'s moving sprites). False, and nothing bucketed, when one of them is wider
+    /// than a cell, or the level has no pixel tables.
+    pub(super) fn fill(&mut self, def: &GameDef, st: &State, l: &[u32], t: u16) -> bool {
+        self.of = None;
+        let (xs, cols) = (&def.col_of, def.grid.0);
+        if xs.is_empty() || cols == 0 {
+            return false;
+        }
+        let xm = xs.len() as i32 - 1;
+        let col = |x: i32| xs[x.clamp(0, xm) as usize] as usize;
+        self.off.clear();
+        self.off.resize(cols + 2, 0);
+        for &j in l {
+            let s = &st.sprites[j as usize];
+            if s.w > def.block_size {
+                return false;
+            }
+            self.off[col(s.x) + 2] += 1;
+        }
+        for c in 2..cols + 2 {
+            self.off[c] += self.off[c - 1];
+        }
+        self.items.clear();
+        self.items.resize(l.len(), 0);
+        for (p, &j) in l.iter().enumerate() {
+            let c = col(st.sprites[j as usize].x) + 1;
+            self.items[self.off[c] as usize] = p as u32;
+            self.off[c] += 1;
+        }
+        self.of = Some(t);
+        true
+    }
+
+    /// The positions in the bucketed list of the sprites a rectangle at `x` of width `w` may overlap:
+    /// its own column and its neighbours' (every column for one wider than a cell).
+    #[inline]
+    pub(super) fn near(&self, def: &GameDef, x: i32, w: i32) -> &[u32] {
+        let (xs, cols) = (&def.col_of, def.grid.0);
+        let c = xs[x.clamp(0, xs.len() as i32 - 1) as usize] as usize;
+        let (c0, c1) = if w <= def.block_size { (c.saturating_sub(1), (c + 1).min(cols - 1)) } else { (0, cols - 1) };
+        &self.items[self.off[c0] as usize..self.off[c1 + 1] as usize]
+    }
+}
+
 /// The occupancy bit of type `t`.
 pub(super) use crate::state::type_bit;
 
@@ -148,6 +208,47 @@ mod tests {
             }
             assert_eq!(clamped_cells(def, (5, 5, 0, bs)), None);
         }
+    }
+
+    /// A sprite finds, through the columns, every sprite of the bucketed list that it overlaps: on the
+    /// states of random play of the games with crowds, including sprites partly or wholly outside the level.
+    #[test]
+    fn the_columns_hold_every_overlapping_sprite() {
+        use rand::rngs::SmallRng;
+        use rand::{Rng, SeedableRng};
+        use rhea_core::Game;
+        let dir = std::path::Path::new(crate::BUNDLED_GAMES_DIR);
+        let (mut pairs, mut outside) = (0, 0);
+        for name in ["seaquest", "chopper", "survivezombies", "aliens", "infection"] {
+            let text = std::fs::read_to_string(dir.join(format!("{name}.txt"))).unwrap();
+            let lt = std::fs::read_to_string(dir.join(format!("{name}_lvl0.txt"))).unwrap();
+            let game = VgdlGame::from_sources(&text, name, &lt, name).unwrap();
+            let def = game.def();
+            let mut rng = SmallRng::seed_from_u64(3);
+            let mut s = game.initial_state(&mut rng);
+            let mut columns = super::Columns::default();
+            for _ in 0..300 {
+                if game.is_over(&s) {
+                    s = game.initial_state(&mut rng);
+                }
+                let legal = game.legal_actions(&s);
+                let a = legal[rng.random_range(0..legal.len())];
+                game.advance(&mut s, a, &mut rng);
+                let all: Vec<u32> = (0..s.sprites.len() as u32).collect();
+                assert!(columns.fill(def, &s, &all, 0), "{name}: a sprite wider than a cell");
+                for a in &s.sprites {
+                    let near = columns.near(def, a.x, a.w);
+                    outside += usize::from(a.x < 0 || a.x + a.w > def.grid.0 as i32 * def.block_size);
+                    for (p, b) in s.sprites.iter().enumerate() {
+                        if crate::world::rects_intersect((a.x, a.y, a.w, a.h), (b.x, b.y, b.w, b.h)) {
+                            pairs += 1;
+                            assert!(near.contains(&(p as u32)), "{name}: {a:?} misses {b:?}");
+                        }
+                    }
+                }
+            }
+        }
+        assert!(pairs > 1000 && outside > 10, "{pairs} overlapping pairs, {outside} sprites outside");
     }
 
     /// The block masks and the inline path give exactly the OR of the cell masks a rectangle covers

@@ -10,7 +10,7 @@
 //! masks for the tick): a changed or new sprite gets its mask again, and the sprites it now overlaps its
 //! bit, so the masks stay a superset of what overlaps what.
 
-use super::cells::{MaskCache, type_bit};
+use super::cells::{Columns, MaskCache, type_bit};
 use crate::def::GameDef;
 use crate::effects::Rules;
 use crate::state::{NONE, STATIC, State};
@@ -30,6 +30,10 @@ const OFF_TICKS: u32 = 1024;
 
 /// Type pairs with at most this many sprite pairs are tested pairwise, larger ones through a sweep.
 const DIRECT_MAX: usize = 64;
+
+/// ... and so are pairs with at most this many sprites on one side, unless the crowd on the other side is
+/// already bucketed (one avatar against a crowd: bucketing the crowd costs more than testing it).
+const DIRECT_SIDE_MAX: usize = 2;
 
 /// What the masks need from the game's lines, computed once per game (`GameDef::touch`).
 #[derive(Clone, Debug, Default)]
@@ -98,6 +102,8 @@ pub(super) struct Touch {
     searches: u32,
     /// Ticks left with the masks switched off.
     off: u32,
+    /// A crowd's sprites by column, for the pair tests.
+    columns: Columns,
 }
 
 impl Touch {
@@ -152,7 +158,10 @@ impl Touch {
             }
         }
         // Only types with moving sprites now, each pair once (from its lower type).
-        let (bits, type_bits) = (&mut self.bits, &mut self.type_bits);
+        let (bits, type_bits, columns) = (&mut self.bits, &mut self.type_bits, &mut self.columns);
+        // The pairs of one type run one after the other, so a crowd (a stream of missiles) is bucketed
+        // once for all its partners.
+        columns.of = None;
         let mut pair = |ta: u16, tb: u16| {
             let (la, lb) = (st.of_type(ta), st.of_type(tb));
             let (ba, bb) = (type_bit(ta), type_bit(tb));
@@ -164,7 +173,10 @@ impl Touch {
             };
             if ta == tb {
                 self_pairs(st, la, keys, &mut hit);
-            } else if la.len() * lb.len() <= DIRECT_MAX {
+            } else if la.len() * lb.len() <= DIRECT_MAX
+                || (la.len().min(lb.len()) <= DIRECT_SIDE_MAX
+                    && columns.of != Some(if la.len() >= lb.len() { ta } else { tb }))
+            {
                 for &i in la {
                     let r = moving_rect(st, i);
                     for &j in lb {
@@ -174,7 +186,24 @@ impl Touch {
                     }
                 }
             } else {
-                cross_pairs(st, la, lb, keys, &mut hit);
+                // The longer list is bucketed by column (or, with a sprite wider than a cell, sorted by x);
+                // the shorter one searches it.
+                let (long, lt, short) = if la.len() >= lb.len() { (la, ta, lb) } else { (lb, tb, la) };
+                let mut found = |j: u32, i: u32| if lt == ta { hit(j, i) } else { hit(i, j) };
+                if columns.of == Some(lt) || columns.fill(def, st, long, lt) {
+                    for &i in short {
+                        let r = moving_rect(st, i);
+                        for &p in columns.near(def, r.0, r.2) {
+                            let j = long[p as usize];
+                            if overlap(r, moving_rect(st, j)) {
+                                found(j, i);
+                            }
+                        }
+                    }
+                } else {
+                    let max_w = sort_by_x(st, long, keys);
+                    search_sorted(st, long, keys, max_w, short, &mut found);
+                }
             }
         };
         match lines.exact_moving(st) {
@@ -385,26 +414,32 @@ fn self_pairs(st: &State, l: &[u32], keys: &mut Vec<u64>, hit: &mut impl FnMut(u
     }
 }
 
-/// Every overlapping pair of a sprite of `la` and one of `lb` (distinct lists of distinct types).
-fn cross_pairs(st: &State, la: &[u32], lb: &[u32], keys: &mut Vec<u64>, hit: &mut impl FnMut(u32, u32)) {
+/// Fills `keys` with list `l` sorted by x ([`sweep_key`]s of positions in `l`); returns its widest width.
+fn sort_by_x(st: &State, l: &[u32], keys: &mut Vec<u64>) -> i32 {
     keys.clear();
     let mut max_w = 0;
-    for (p, &j) in lb.iter().enumerate() {
+    for (p, &j) in l.iter().enumerate() {
         let r = moving_rect(st, j);
         max_w = max_w.max(r.2);
         keys.push(sweep_key(r.0, p as u32));
     }
     keys.sort_unstable();
-    for &i in la {
+    max_w
+}
+
+/// Every overlapping pair of a sprite of `sorted` (whose keys [`sort_by_x`] made, widest `max_w`) and one
+/// of `others` (distinct lists of distinct types), as `hit(from sorted, from others)`.
+fn search_sorted(st: &State, sorted: &[u32], keys: &[u64], max_w: i32, others: &[u32], hit: &mut impl FnMut(u32, u32)) {
+    for &i in others {
         let r = moving_rect(st, i);
         let lo = keys.partition_point(|&k| sweep_x(k) <= r.0 - max_w);
         for &k in &keys[lo..] {
             if sweep_x(k) >= r.0 + r.2 {
                 break;
             }
-            let j = lb[k as u32 as usize];
+            let j = sorted[k as u32 as usize];
             if overlap(r, moving_rect(st, j)) {
-                hit(i, j);
+                hit(j, i);
             }
         }
     }
