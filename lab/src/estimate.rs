@@ -75,7 +75,24 @@ impl Estimate {
         self.projected_cpu_s / self.threads.max(1) as f64
     }
 
-    /// A Markdown table per (agent, configuration), then the totals.
+    /// Per game, in grid order: (game, runs, projected CPU seconds, projected forward-model calls).
+    pub fn by_game(&self) -> Vec<(String, usize, f64, f64)> {
+        let mut games: Vec<(String, usize, f64, f64)> = Vec::new();
+        for s in &self.strata {
+            let i = games.iter().position(|g| g.0 == s.game).unwrap_or_else(|| {
+                games.push((s.game.clone(), 0, 0.0, 0.0));
+                games.len() - 1
+            });
+            let g = &mut games[i];
+            g.1 += s.runs;
+            g.2 += s.mean_cpu_s * s.runs as f64;
+            g.3 += s.mean_fm_calls * s.runs as f64;
+        }
+        games
+    }
+
+    /// A Markdown table per (agent, configuration), one per game (dearest first: where the time goes and
+    /// what a forward-model call costs there), then the totals.
     pub fn markdown(&self) -> String {
         let mut by_variant: BTreeMap<(usize, String, String), (usize, usize, f64)> = BTreeMap::new();
         let mut order: Vec<(String, String)> = Vec::new();
@@ -100,6 +117,22 @@ impl Estimate {
                 cpu / (*runs).max(1) as f64,
                 cpu / 3600.0
             );
+        }
+        let mut games = self.by_game();
+        if games.len() > 1 {
+            games.sort_by(|a, b| b.2.total_cmp(&a.2));
+            out.push_str("\n| game | runs | projected CPU-hours | share | µs per forward-model call |\n");
+            out.push_str("|---|---:|---:|---:|---:|\n");
+            let total = self.projected_cpu_s.max(f64::MIN_POSITIVE);
+            for (game, runs, cpu, calls) in &games {
+                let per_call = if *calls > 0.0 { format!("{:.2}", 1e6 * cpu / calls) } else { "-".to_string() };
+                let _ = writeln!(
+                    out,
+                    "| {game} | {runs} | {:.2} | {:.1}% | {per_call} |",
+                    cpu / 3600.0,
+                    100.0 * cpu / total
+                );
+            }
         }
         let errors: usize = self.strata.iter().map(|s| s.errors).sum();
         let _ = writeln!(

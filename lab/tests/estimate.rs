@@ -64,6 +64,14 @@ fn the_projection_is_the_sampled_mean_times_each_stratum() {
     assert!((est.wall_s() * 2.0 - est.projected_cpu_s).abs() < 1e-9);
     let md = est.markdown();
     assert!(md.contains("| A | P=1,L=3 |") && md.contains("projected:") && md.contains("forward-model calls"), "{md}");
+    // The per-game table splits the same total.
+    let games = est.by_game();
+    assert_eq!(games.iter().map(|g| g.0.as_str()).collect::<Vec<_>>(), ["gridwalk", "gridwalk-slip"]);
+    assert_eq!(games.iter().map(|g| g.1).sum::<usize>(), est.total_runs);
+    let by_game: f64 = games.iter().map(|g| g.2).sum();
+    assert!((by_game - est.projected_cpu_s).abs() <= 1e-9 * by_game.max(1.0));
+    assert!((games.iter().map(|g| g.3).sum::<f64>() - est.projected_fm_calls).abs() < 1e-6 * est.projected_fm_calls);
+    assert!(md.contains("| game | runs |") && md.contains("| gridwalk-slip | 36 |"), "{md}");
 }
 
 /// The projection's accuracy, on the machine-independent cost: forward-model calls projected from half

@@ -3,7 +3,8 @@
 //! `cargo run --release -p rhea-vgdl --example fm_rate [DIR]` (DIR defaults to `$RHEA_GVGAI_DIR`, else the
 //! bundled games). With `FM_RATE_PASSES=N` it plays a fixed amount of work, for instruction counts under
 //! `valgrind --tool=callgrind` or `perf stat -e instructions`, which the machine's load does not change;
-//! `FM_RATE_GAMES=aliens,chopper` keeps only the named games; `FM_RATE_FROM=N` measures on states from tick N of random episodes on. Criterion (`cargo bench -p rhea-benches --bench vgdl`) measures the same loop in wall-clock
+//! `FM_RATE_GAMES=aliens,chopper` keeps only the named games; `FM_RATE_FROM=N` measures on states from tick N of random episodes on, and `FM_RATE_EPISODES=DIR` on 256 states along the episodes
+//! `DIR/GAME.actions.txt` (from `rhea play --save-actions`; from tick N with `FM_RATE_FROM`). Criterion (`cargo bench -p rhea-benches --bench vgdl`) measures the same loop in wall-clock
 //! time; on a shared machine this CPU-time figure (from `/proc/thread-self/stat`, Linux) is the steadier one.
 
 use std::path::PathBuf;
@@ -37,6 +38,8 @@ fn main() {
     // `FM_RATE_FROM=N` takes the states from tick N of random episodes on (busier states on games where
     // sprites accumulate, like those a long study episode plays), instead of from the first tick.
     let from: u64 = std::env::var("FM_RATE_FROM").ok().and_then(|v| v.parse().ok()).unwrap_or(0);
+    // `FM_RATE_EPISODES=DIR` takes the states along `DIR/GAME.actions.txt` (an agent's episode) instead.
+    let episodes: Option<PathBuf> = std::env::var_os("FM_RATE_EPISODES").map(PathBuf::from);
     let only: Option<Vec<String>> =
         std::env::var("FM_RATE_GAMES").ok().map(|v| v.split(',').map(|g| g.trim().to_string()).collect());
     println!("| game | copy+advance calls/s (CPU) | sprites copied |");
@@ -60,6 +63,31 @@ fn main() {
             }
         };
         let mut rng = SmallRng::seed_from_u64(7);
+        if let Some(dir) = &episodes {
+            // States along a recorded episode (an agent's, from `rhea play --save-actions`), 256 of them
+            // evenly spaced from tick `from` on.
+            let path = dir.join(format!("{name}.actions.txt"));
+            let Some(file) = std::fs::read_to_string(&path)
+                .ok()
+                .and_then(|t| rhea_vgdl::parse_actions_file(&t, &path.display().to_string()).ok())
+            else {
+                eprintln!("skipping {name}: no action file {}", path.display());
+                continue;
+            };
+            let mut along = Vec::new();
+            let _ = rhea_vgdl::replay::replay_observed(&game, &file, None, &mut |s, _| {
+                if game.tick(s) >= from && !game.is_over(s) {
+                    along.push(s.clone());
+                }
+            });
+            if along.is_empty() {
+                eprintln!("skipping {name}: the episode ends before tick {from}");
+                continue;
+            }
+            let states: Vec<State> = (0..256).map(|k| along[k * along.len() / 256].clone()).collect();
+            rates.push(measure(&game, name, &states, fixed_passes, &mut rng));
+            continue;
+        }
         let mut s = game.initial_state(&mut rng);
         let mut states: Vec<State> = Vec::new();
         // Random episodes that end before `from` are played again (a bounded number of ticks).
@@ -80,28 +108,34 @@ fn main() {
             eprintln!("skipping {name}: no random episode reached tick {from}");
             continue;
         }
-        let moving: usize = states.iter().map(|s| s.sprites().len()).sum::<usize>() / states.len();
-        let mut scratch = states[0].clone();
-        let start = cpu_seconds();
-        let mut calls = 0u64;
-        let mut passes = 0u64;
-        while fixed_passes.map_or(cpu_seconds() - start < 1.0, |n| passes < n) {
-            passes += 1;
-            for (i, st) in states.iter().enumerate() {
-                scratch.clone_from(st);
-                let legal = game.legal_actions(&scratch);
-                let a = legal[i % legal.len()];
-                game.advance(&mut scratch, a, &mut rng);
-                std::hint::black_box(&scratch);
-            }
-            calls += states.len() as u64;
-        }
-        let rate = calls as f64 / (cpu_seconds() - start);
-        rates.push(rate);
-        println!("| {name} | {:.0} K | {moving} |", rate / 1000.0);
+        rates.push(measure(&game, name, &states, fixed_passes, &mut rng));
     }
     rates.sort_by(f64::total_cmp);
     if !rates.is_empty() {
         println!("median: {:.0} K calls/s", rates[rates.len() / 2] / 1000.0);
     }
+}
+
+/// Copy+advance calls per CPU second on `states` (one pass copies each into a warm buffer and advances it),
+/// printed as a table row.
+fn measure(game: &VgdlGame, name: &str, states: &[State], fixed_passes: Option<u64>, rng: &mut SmallRng) -> f64 {
+    let moving: usize = states.iter().map(|s| s.sprites().len()).sum::<usize>() / states.len();
+    let mut scratch = states[0].clone();
+    let start = cpu_seconds();
+    let mut calls = 0u64;
+    let mut passes = 0u64;
+    while fixed_passes.map_or(cpu_seconds() - start < 1.0, |n| passes < n) {
+        passes += 1;
+        for (i, st) in states.iter().enumerate() {
+            scratch.clone_from(st);
+            let legal = game.legal_actions(&scratch);
+            let a = legal[i % legal.len()];
+            game.advance(&mut scratch, a, rng);
+            std::hint::black_box(&scratch);
+        }
+        calls += states.len() as u64;
+    }
+    let rate = calls as f64 / (cpu_seconds() - start);
+    println!("| {name} | {:.0} K | {moving} |", rate / 1000.0);
+    rate
 }
