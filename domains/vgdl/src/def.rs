@@ -241,6 +241,9 @@ pub enum SpriteLoop {
     Passive,
     /// A grid-physics RandomNPC or RandomInertial: passive movement, then a random active move.
     Random,
+    /// A grid-physics Chaser, Fleeing or LOSChaser whose targets are of other types: their positions are
+    /// gathered once for the type's sprites (none of which moves a target).
+    Chase,
 }
 
 /// A termination condition.

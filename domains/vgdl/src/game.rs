@@ -94,6 +94,20 @@ pub enum Category {
 }
 
 impl VgdlGame {
+    /// This game with every type's sprites updated one by one through the class dispatch (tests only: the
+    /// per-type loops must be the same updates).
+    #[cfg(test)]
+    pub(crate) fn with_general_loops(&self) -> VgdlGame {
+        let mut def = (*self.def).clone();
+        for td in &mut def.types {
+            td.sprite_loop = crate::def::SpriteLoop::General;
+        }
+        for entry in &mut def.update_order {
+            entry.1 = crate::def::SpriteLoop::General;
+        }
+        VgdlGame { def: Arc::new(def), ..self.clone() }
+    }
+
     /// Compiles a parsed game and level with GVGAI's leniency (see [`LoadOptions`]); what GVGAI would only
     /// log is in [`VgdlGame::warnings`].
     pub fn new(ast: &GameAst, level: &LevelText) -> Result<VgdlGame, VgdlError> {

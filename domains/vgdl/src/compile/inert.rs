@@ -60,8 +60,18 @@ pub(super) fn mark_inert(def: &mut GameDef, rules: &Rules) {
             _ if continuous || td.props.cont.on => SpriteLoop::General,
             Some(c) if c.updates_base_only() => SpriteLoop::Passive,
             Some(SpriteClass::RandomNPC | SpriteClass::RandomInertial) => SpriteLoop::Random,
+            Some(SpriteClass::Chaser | SpriteClass::Fleeing | SpriteClass::LosChaser) => SpriteLoop::Chase,
             _ => SpriteLoop::General,
         };
+    }
+    // A chaser whose targets include its own type would move them during its type's loop.
+    for t in 0..def.types.len() {
+        let td = &def.types[t];
+        if td.sprite_loop == SpriteLoop::Chase
+            && td.props.itype.is_none_or(|target| def.subtypes.of(target).contains(&(t as u16)))
+        {
+            def.types[t].sprite_loop = SpriteLoop::General;
+        }
     }
     // The avatar moves first; a type's sprites all share its class, so the test is made once per type.
     let skip = |t: u16| def.types[t as usize].inert || def.types[t as usize].class.is_some_and(|c| c.is_avatar());

@@ -47,6 +47,7 @@ pub(crate) struct Scratch {
     hits: Vec<u32>,
     dirs: Vec<Dir>,
     targets: Vec<u32>,
+    corners: Vec<(i32, i32)>,
     masks: cells::MaskCache,
     touch: touch::Touch,
 }
@@ -93,6 +94,10 @@ fn cycle(def: &GameDef, rules: &Rules, st: &mut State, action: u32, rng: &mut dy
             }
             SpriteLoop::Random => {
                 npc::random_updates(def, st, t, rng);
+                continue;
+            }
+            SpriteLoop::Chase => {
+                npc::chaser_updates(def, st, t, rng, sc);
                 continue;
             }
             SpriteLoop::General => {}

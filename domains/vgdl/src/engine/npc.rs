@@ -86,6 +86,32 @@ fn chaser_update_in<const CONT: bool>(
             for_each_in_group(def, st, sub, &mut visit);
         }
     }
+    if !CONT && targets.len() == 1 {
+        // One nearest target (the usual chase of the avatar): its steps fit in four bytes, in the order
+        // the general loop below pushes them.
+        let (tx, ty, _, _) = rect(def, st, targets[0]);
+        let (dx, dy) = (tx - me.x, ty - me.y);
+        let mut steps = [0u8; 4];
+        let mut n = 0;
+        let dist = distance(false, (me.x, me.y), (tx, ty));
+        if p.max_distance == -1.0 || dist <= p.max_distance as f32 as f64 {
+            for (k, closer) in [dy < 0, dx < 0, dy > 0, dx > 0].into_iter().enumerate() {
+                if closer != p.fleeing {
+                    steps[n] = k as u8;
+                    n += 1;
+                }
+            }
+        }
+        let s = &mut st.sprites[i as usize];
+        let act = if n == 0 {
+            random_move(def, s, rng)
+        } else {
+            Dir::BASE[steps[rng.java_next_int(n as i32) as usize] as usize]
+        };
+        let speed = s.speed;
+        grid_active_move(p, def.block_size, s, act, speed);
+        return;
+    }
     dirs.clear();
     for &j in targets.iter() {
         let (tx, ty, _, _) = rect(def, st, j);
@@ -261,6 +287,110 @@ pub(super) fn random_updates(def: &GameDef, st: &mut State, t: u16, rng: &mut dy
     }
 }
 
+/// The sprite loop of a [`SpriteLoop::Chase`](crate::def::SpriteLoop::Chase) type: what `update_sprite`
+/// does for each sprite (`chaser_update`), with the type's properties read once and the corners of its
+/// candidate targets gathered once. Only this type's sprites move in the loop and none is a target (the
+/// compiler checks), nothing is created or killed, so each sprite sees the targets its own search would.
+pub(super) fn chaser_updates(def: &GameDef, st: &mut State, t: u16, rng: &mut dyn RngCore, sc: &mut Scratch) {
+    let td = &def.types[t as usize];
+    let (p, los) = (&td.props, td.class == Some(SpriteClass::LosChaser));
+    let (moves, block) = (p.moves_passively(), def.block_size);
+    let Scratch { targets, dirs, corners, .. } = sc;
+    // closestTargets' candidates: the target type's own group, or its subtypes' groups when it is empty.
+    corners.clear();
+    if let Some(target) = p.itype {
+        if group_len(st, target) > 0 {
+            for_each_in_group(def, st, target, |_, x, y| corners.push((x, y)));
+        } else {
+            for &sub in def.subtypes.of(target) {
+                for_each_in_group(def, st, sub, |_, x, y| corners.push((x, y)));
+            }
+        }
+    }
+    let State { sprites, order, type_off, .. } = st;
+    for &i in &order[type_off[t as usize] as usize..type_off[t as usize + 1] as usize] {
+        let s = &mut sprites[i as usize];
+        if s.has(Sprite::DISABLED) {
+            continue;
+        }
+        pre_movement(s);
+        grid_update_passive(p, moves, block, s);
+        if p.itype.is_none() {
+            continue;
+        }
+        let me = Seer { x: s.x, y: s.y, prev: s.prev };
+        // The nearest candidates, as positions in `corners`, in their order.
+        targets.clear();
+        let mut best = f64::MAX;
+        for (k, &(x, y)) in corners.iter().enumerate() {
+            if los && !can_see(&me, x, y) {
+                continue;
+            }
+            let d = distance(false, (me.x, me.y), (x, y));
+            if d < best {
+                best = d;
+                targets.clear();
+                targets.push(k as u32);
+            } else if d == best {
+                targets.push(k as u32);
+            }
+        }
+        let act = match targets.as_slice() {
+            [] => random_dir(p.cons, s, rng),
+            &[k] => {
+                // One nearest target (the usual chase of the avatar): its steps fit in four bytes.
+                let (tx, ty) = corners[k as usize];
+                let mut steps = [0u8; 4];
+                let mut n = 0;
+                let dist = distance(false, (me.x, me.y), (tx, ty));
+                if p.max_distance == -1.0 || dist <= p.max_distance as f32 as f64 {
+                    for (k, c) in closer_steps(tx - me.x, ty - me.y).into_iter().enumerate() {
+                        if c != p.fleeing {
+                            steps[n] = k as u8;
+                            n += 1;
+                        }
+                    }
+                }
+                if n == 0 {
+                    random_dir(p.cons, s, rng)
+                } else {
+                    Dir::BASE[steps[rng.java_next_int(n as i32) as usize] as usize]
+                }
+            }
+            ks => {
+                dirs.clear();
+                for &k in ks {
+                    let (tx, ty) = corners[k as usize];
+                    let dist = distance(false, (me.x, me.y), (tx, ty));
+                    if p.max_distance != -1.0 && dist > p.max_distance as f32 as f64 {
+                        continue;
+                    }
+                    for (d, c) in Dir::BASE.into_iter().zip(closer_steps(tx - me.x, ty - me.y)) {
+                        if c != p.fleeing {
+                            dirs.push(d);
+                        }
+                    }
+                }
+                if dirs.is_empty() {
+                    random_dir(p.cons, s, rng)
+                } else {
+                    dirs[rng.java_next_int(dirs.len() as i32) as usize]
+                }
+            }
+        };
+        let speed = s.speed;
+        grid_active_move(p, block, s, act, speed);
+    }
+}
+
+/// For a target at offset (`dx`, `dy`), whether a one-pixel step in each of `Dir::BASE` (up, left, down,
+/// right) shortens the city-block distance: towards it on that axis. Every other step lengthens it (also
+/// when level with the target on that axis).
+#[inline]
+fn closer_steps(dx: i32, dy: i32) -> [bool; 4] {
+    [dy < 0, dx < 0, dy > 0, dx > 0]
+}
+
 /// What GVGAI's `update` does for sprite `i`, whose type's class is `class`.
 #[inline(always)]
 pub(super) fn update_sprite(
@@ -349,5 +479,49 @@ pub(super) fn update_sprite(
         OngoingTurningAvatar | MovingAvatar | OrientedAvatar | HorizontalAvatar | VerticalAvatar | NullAvatar
         | ShootAvatar | FlakAvatar | MissileAvatar | OngoingAvatar | OngoingShootAvatar | ShootOnlyAvatar
         | AimedAvatar | BirdAvatar | CarAvatar | LanderAvatar | PlatformerAvatar | SpaceshipAvatar | WizardAvatar => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::rngs::SmallRng;
+    use rand::{Rng, SeedableRng};
+    use rhea_core::Game;
+
+    use crate::VgdlGame;
+    use crate::def::SpriteLoop;
+
+    /// The per-type loops (missiles, random movers, chasers) are the updates the class dispatch makes: on
+    /// the games with chasers, random play gives the same sprites every tick with and without them.
+    #[test]
+    fn the_type_loops_are_the_sprite_updates() {
+        let dir = std::path::Path::new(crate::BUNDLED_GAMES_DIR);
+        let mut chasing = 0;
+        for name in ["chase", "survivezombies", "lemmings", "infection", "chopper", "seaquest"] {
+            let text = std::fs::read_to_string(dir.join(format!("{name}.txt"))).unwrap();
+            for level in 0..5 {
+                let lt = std::fs::read_to_string(dir.join(format!("{name}_lvl{level}.txt"))).unwrap();
+                let game = VgdlGame::from_sources(&text, name, &lt, name).unwrap();
+                chasing += game.def().types.iter().filter(|t| t.sprite_loop == SpriteLoop::Chase).count();
+                let general = game.with_general_loops();
+                for seed in 0..2 {
+                    let (mut ra, mut rb) = (SmallRng::seed_from_u64(seed), SmallRng::seed_from_u64(seed));
+                    let (mut a, mut b) = (game.initial_state(&mut ra), general.initial_state(&mut rb));
+                    for tick in 0..500 {
+                        if game.is_over(&a) {
+                            break;
+                        }
+                        let legal = game.legal_actions(&a);
+                        let act = legal[ra.random_range(0..legal.len())];
+                        let _ = rb.random_range(0..legal.len());
+                        game.advance(&mut a, act, &mut ra);
+                        general.advance(&mut b, act, &mut rb);
+                        assert!(a.sprites() == b.sprites(), "{name} level {level} seed {seed}: tick {tick} differs");
+                        assert_eq!((a.score(), a.is_ended()), (b.score(), b.is_ended()));
+                    }
+                }
+            }
+        }
+        assert!(chasing >= 10, "only {chasing} chaser types take the type loop");
     }
 }
