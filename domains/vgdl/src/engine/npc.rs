@@ -86,32 +86,6 @@ fn chaser_update_in<const CONT: bool>(
             for_each_in_group(def, st, sub, &mut visit);
         }
     }
-    if !CONT && targets.len() == 1 {
-        // One nearest target (the usual chase of the avatar): its steps fit in four bytes, in the order
-        // the general loop below pushes them.
-        let (tx, ty, _, _) = rect(def, st, targets[0]);
-        let (dx, dy) = (tx - me.x, ty - me.y);
-        let mut steps = [0u8; 4];
-        let mut n = 0;
-        let dist = distance(false, (me.x, me.y), (tx, ty));
-        if p.max_distance == -1.0 || dist <= p.max_distance as f32 as f64 {
-            for (k, closer) in [dy < 0, dx < 0, dy > 0, dx > 0].into_iter().enumerate() {
-                if closer != p.fleeing {
-                    steps[n] = k as u8;
-                    n += 1;
-                }
-            }
-        }
-        let s = &mut st.sprites[i as usize];
-        let act = if n == 0 {
-            random_move(def, s, rng)
-        } else {
-            Dir::BASE[steps[rng.java_next_int(n as i32) as usize] as usize]
-        };
-        let speed = s.speed;
-        grid_active_move(p, def.block_size, s, act, speed);
-        return;
-    }
     dirs.clear();
     for &j in targets.iter() {
         let (tx, ty, _, _) = rect(def, st, j);
@@ -127,12 +101,7 @@ fn chaser_update_in<const CONT: bool>(
                 }
             }
         } else {
-            // The city-block distance after a one-pixel step in each of `Dir::BASE` (up, left, down,
-            // right): shorter when the step is towards the target on its axis, longer otherwise (also
-            // when level with it on that axis), as the distances themselves compare.
-            let (dx, dy) = (tx - me.x, ty - me.y);
-            let closer = [dy < 0, dx < 0, dy > 0, dx > 0];
-            for (d, c) in Dir::BASE.into_iter().zip(closer) {
+            for (d, c) in Dir::BASE.into_iter().zip(closer_steps(tx - me.x, ty - me.y)) {
                 if c != p.fleeing {
                     dirs.push(d);
                 }
@@ -385,7 +354,7 @@ pub(super) fn chaser_updates(def: &GameDef, st: &mut State, t: u16, rng: &mut dy
 
 /// For a target at offset (`dx`, `dy`), whether a one-pixel step in each of `Dir::BASE` (up, left, down,
 /// right) shortens the city-block distance: towards it on that axis. Every other step lengthens it (also
-/// when level with the target on that axis).
+/// when level with the target on that axis), as comparing the distances themselves would tell.
 #[inline]
 fn closer_steps(dx: i32, dy: i32) -> [bool; 4] {
     [dy < 0, dx < 0, dy > 0, dx > 0]
