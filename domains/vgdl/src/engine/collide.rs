@@ -127,6 +127,11 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
     let plan = &def.lines;
     touch.begin(def, st, masks, sweep);
     for line in &plan.lines {
+        // With a bit per type, a line with no live sprite on one side is passed over on its bits alone.
+        let live = st.live_types | st.static_types;
+        if plan.exact && (live & line.types_a == 0 || live & line.types_b == 0) {
+            continue;
+        }
         let (a, b, e) = (line.a, line.b, line.effect);
         if !st.shields.is_empty() && st.shields.contains(&(a, b, line.name_id)) {
             continue;
