@@ -1,4 +1,4 @@
-//! Forward-model rate in CPU time: copy a state into a warm buffer, then one `advance`, on level 0 of each game.
+//! Forward-model rate in CPU time: copy a state into a warm buffer, then one `advance`, on level 0 of each game (`FM_RATE_LEVEL=N`: level N).
 //!
 //! `cargo run --release -p rhea-vgdl --example fm_rate [DIR]` (DIR defaults to `$RHEA_GVGAI_DIR`, else the
 //! bundled games). With `FM_RATE_PASSES=N` it plays a fixed amount of work, for instruction counts under
@@ -38,6 +38,8 @@ fn main() {
     // `FM_RATE_FROM=N` takes the states from tick N of random episodes on (busier states on games where
     // sprites accumulate, like those a long study episode plays), instead of from the first tick.
     let from: u64 = std::env::var("FM_RATE_FROM").ok().and_then(|v| v.parse().ok()).unwrap_or(0);
+    // `FM_RATE_LEVEL=N` plays level N instead of level 0.
+    let level: u32 = std::env::var("FM_RATE_LEVEL").ok().and_then(|v| v.parse().ok()).unwrap_or(0);
     // `FM_RATE_EPISODES=DIR` takes the states along `DIR/GAME.actions.txt` (an agent's episode) instead.
     let episodes: Option<PathBuf> = std::env::var_os("FM_RATE_EPISODES").map(PathBuf::from);
     let only: Option<Vec<String>> =
@@ -51,7 +53,7 @@ fn main() {
         }
         let (Ok(gt), Ok(lt)) = (
             std::fs::read_to_string(dir.join(format!("{name}.txt"))),
-            std::fs::read_to_string(dir.join(format!("{name}_lvl0.txt"))),
+            std::fs::read_to_string(dir.join(format!("{name}_lvl{level}.txt"))),
         ) else {
             continue;
         };

@@ -114,7 +114,14 @@ struct Sweep<'a> {
     list: &'a mut Vec<u64>,
     dirty: bool,
     max_w: i32,
+    /// First sprites searched linearly since the list went stale: it is rebuilt once a few have been, so
+    /// that effects in quick succession (sprites bumping into each other) do not each pay a sort.
+    stale_scans: u32,
 }
+
+/// Linear searches of a stale sweep list before it is sorted again (sorting n sprites costs about as much
+/// as log2(n) linear scans of them; 4 and 16 measured within 2% of 8 on chase).
+const STALE_SCANS_MAX: u32 = 8;
 
 /// Pair effects, grouped by pair in order of first definition. The second list is a snapshot of the groups
 /// when the effect starts: moving sprites by their count then, static ones through the cell grid.
@@ -160,7 +167,7 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
         lens.extend(subs_b.iter().map(|&t| st.type_len(t) as u32));
         let moves_others = line.moves_others;
         let long_rank = lens.iter().position(|&n| n as usize >= SWEEP_MIN).unwrap_or(usize::MAX);
-        let mut sw = Sweep { list: sweep, dirty: true, max_w: 0 };
+        let mut sw = Sweep { list: sweep, dirty: true, max_w: 0, stale_scans: STALE_SCANS_MAX };
         // With only static sprites in the second list (the common `mover wall` line), a first sprite
         // whose cells hold none of their types has no hit; the level's masks say so in a few loads.
         let statics_only = !second_moving;
@@ -206,6 +213,7 @@ fn pair_effects(def: &GameDef, rules: &Rules, st: &mut State, rng: &mut dyn RngC
                     let before = touch.valid.then(|| Touch::before(st, s1, s2));
                     st.score += run(def, rules, st, rng, group, e, s1, s2);
                     sw.dirty = true;
+                    sw.stale_scans = 0;
                     if let Some(before) = before {
                         touch.changed(def, st, masks, before, moves_others, created);
                     }
@@ -367,7 +375,12 @@ fn collect_hits(
         if n == 0 {
             continue;
         }
-        if rank == sweep_rank {
+        // Stale since an effect ran: a few first sprites scan the list before it is sorted again.
+        let use_sweep = rank == sweep_rank && (!sw.dirty || sw.stale_scans >= STALE_SCANS_MAX);
+        if rank == sweep_rank && !use_sweep {
+            sw.stale_scans += 1;
+        }
+        if use_sweep {
             // Many moving candidates: search a list sorted by x (rebuilt after any effect ran, since effects
             // move sprites), then restore the group order of the hits.
             if sw.dirty {
