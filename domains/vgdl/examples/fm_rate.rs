@@ -1,11 +1,14 @@
-//! Forward-model rate in CPU time: copy a state into a warm buffer, then one `advance`, on level 0 of each game (`FM_RATE_LEVEL=N`: level N).
+//! Forward-model rate in CPU time: copy a state into a warm buffer, then one `advance`, on level 0 of each game.
 //!
 //! `cargo run --release -p rhea-vgdl --example fm_rate [DIR]` (DIR defaults to `$RHEA_GVGAI_DIR`, else the
 //! bundled games). With `FM_RATE_PASSES=N` it plays a fixed amount of work, for instruction counts under
 //! `valgrind --tool=callgrind` or `perf stat -e instructions`, which the machine's load does not change;
-//! `FM_RATE_GAMES=aliens,chopper` keeps only the named games; `FM_RATE_FROM=N` measures on states from tick N of random episodes on, and `FM_RATE_EPISODES=DIR` on 256 states along the episodes
-//! `DIR/GAME.actions.txt` (from `rhea play --save-actions`; from tick N with `FM_RATE_FROM`). Criterion (`cargo bench -p rhea-benches --bench vgdl`) measures the same loop in wall-clock
-//! time; on a shared machine this CPU-time figure (from `/proc/thread-self/stat`, Linux) is the steadier one.
+//! `FM_RATE_GAMES=aliens,chopper` keeps only the named games. The states are the first 256 of random play,
+//! or, with `FM_RATE_FROM=N`, from tick N of random episodes on; `FM_RATE_LEVEL=N` plays level N; and
+//! `FM_RATE_EPISODES=DIR` takes 256 states along the episodes `DIR/GAME.actions.txt` (from `rhea play
+//! --save-actions`; from tick N with `FM_RATE_FROM`). Criterion (`cargo bench -p rhea-benches --bench vgdl`)
+//! measures the same loop in wall-clock time; on a shared machine this CPU-time figure (from
+//! `/proc/thread-self/stat`, Linux) is the steadier one.
 
 use std::path::PathBuf;
 
