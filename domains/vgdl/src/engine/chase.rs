@@ -38,6 +38,19 @@ pub(super) fn distance(cont: bool, a: (i32, i32), b: (i32, i32)) -> f64 {
     if cont { (dy * dy + dx * dx).sqrt() } else { dy.abs() + dx.abs() }
 }
 
+/// Keeps in `targets` the candidates at the smallest distance seen so far: candidate `j` at distance `d`
+/// replaces them when nearer and joins them when as near (ties stay in visiting order, as GVGAI lists them).
+#[inline(always)]
+pub(super) fn keep_nearest(targets: &mut Vec<u32>, best: &mut f64, j: u32, d: f64) {
+    if d < *best {
+        *best = d;
+        targets.clear();
+        targets.push(j);
+    } else if d == *best {
+        targets.push(j);
+    }
+}
+
 /// The chasers' update functions.
 type Update = fn(&GameDef, &mut State, u32, &mut dyn RngCore, &mut Scratch);
 
@@ -208,14 +221,7 @@ fn closest_targets(
             continue;
         }
         let r = rect(def, st, j);
-        let d = distance(cont, (me.x, me.y), (r.0, r.1));
-        if d < best {
-            best = d;
-            targets.clear();
-            targets.push(j);
-        } else if d == best {
-            targets.push(j);
-        }
+        keep_nearest(targets, &mut best, j, distance(cont, (me.x, me.y), (r.0, r.1)));
     }
     if random_target && !targets.is_empty() {
         let pick = targets[rng.java_next_int(targets.len() as i32) as usize];

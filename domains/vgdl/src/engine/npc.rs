@@ -3,7 +3,7 @@
 use rand::RngCore;
 
 use super::Scratch;
-use super::chase::distance;
+use super::chase::{distance, keep_nearest};
 use crate::classes::SpriteClass;
 use crate::def::GameDef;
 use crate::java_random::JavaDraws;
@@ -70,14 +70,7 @@ fn chaser_update_in<const CONT: bool>(
             // LOSChaser: only what lies straight ahead along its last random move (nothing before one).
             return;
         }
-        let d = distance(CONT, (me.x, me.y), (x, y));
-        if d < best {
-            best = d;
-            targets.clear();
-            targets.push(j);
-        } else if d == best {
-            targets.push(j);
-        }
+        keep_nearest(targets, &mut best, j, distance(CONT, (me.x, me.y), (x, y)));
     };
     if group_len(st, target) > 0 {
         for_each_in_group(def, st, target, &mut visit);
@@ -222,17 +215,28 @@ fn spawn_point_update(def: &GameDef, st: &mut State, i: u32, rng: &mut dyn RngCo
 pub(super) fn base_updates(def: &GameDef, st: &mut State, t: u16) {
     let p = &def.types[t as usize].props;
     let (moves, block) = (p.moves_passively(), def.block_size);
-    let State { sprites, order, type_off, any_killed, .. } = st;
+    let mut killed = false;
+    each_live(st, t, |s| {
+        if grid_base_update(p, moves, block, s) {
+            s.set(Sprite::KILLED, true);
+            killed = true;
+        }
+    });
+    st.any_killed |= killed;
+}
+
+/// Calls `f` on each sprite of type `t` that is not disabled, in creation order, after its `pre_movement`:
+/// the start of every per-type loop here (whose bodies neither create nor remove sprites).
+#[inline(always)]
+fn each_live(st: &mut State, t: u16, mut f: impl FnMut(&mut Sprite)) {
+    let State { sprites, order, type_off, .. } = st;
     for &i in &order[type_off[t as usize] as usize..type_off[t as usize + 1] as usize] {
         let s = &mut sprites[i as usize];
         if s.has(Sprite::DISABLED) {
             continue;
         }
         pre_movement(s);
-        if grid_base_update(p, moves, block, s) {
-            s.set(Sprite::KILLED, true);
-            *any_killed = true;
-        }
+        f(s);
     }
 }
 
@@ -242,18 +246,12 @@ pub(super) fn base_updates(def: &GameDef, st: &mut State, t: u16) {
 pub(super) fn random_updates(def: &GameDef, st: &mut State, t: u16, rng: &mut dyn RngCore) {
     let p = &def.types[t as usize].props;
     let (moves, block) = (p.moves_passively(), def.block_size);
-    let State { sprites, order, type_off, .. } = st;
-    for &i in &order[type_off[t as usize] as usize..type_off[t as usize + 1] as usize] {
-        let s = &mut sprites[i as usize];
-        if s.has(Sprite::DISABLED) {
-            continue;
-        }
-        pre_movement(s);
+    each_live(st, t, |s| {
         grid_update_passive(p, moves, block, s);
         let d = random_dir(p.cons, s, rng);
         let speed = s.speed;
         grid_active_move(p, block, s, d, speed);
-    }
+    });
 }
 
 /// The sprite loop of a [`SpriteLoop::Chase`](crate::def::SpriteLoop::Chase) type: what `update_sprite`
@@ -276,16 +274,10 @@ pub(super) fn chaser_updates(def: &GameDef, st: &mut State, t: u16, rng: &mut dy
             }
         }
     }
-    let State { sprites, order, type_off, .. } = st;
-    for &i in &order[type_off[t as usize] as usize..type_off[t as usize + 1] as usize] {
-        let s = &mut sprites[i as usize];
-        if s.has(Sprite::DISABLED) {
-            continue;
-        }
-        pre_movement(s);
+    each_live(st, t, |s| {
         grid_update_passive(p, moves, block, s);
         if p.itype.is_none() {
-            continue;
+            return;
         }
         let me = Seer { x: s.x, y: s.y, prev: s.prev };
         // The nearest candidates, as positions in `corners`, in their order.
@@ -295,14 +287,7 @@ pub(super) fn chaser_updates(def: &GameDef, st: &mut State, t: u16, rng: &mut dy
             if los && !can_see(&me, x, y) {
                 continue;
             }
-            let d = distance(false, (me.x, me.y), (x, y));
-            if d < best {
-                best = d;
-                targets.clear();
-                targets.push(k as u32);
-            } else if d == best {
-                targets.push(k as u32);
-            }
+            keep_nearest(targets, &mut best, k as u32, distance(false, (me.x, me.y), (x, y)));
         }
         let act = match targets.as_slice() {
             [] => random_dir(p.cons, s, rng),
@@ -349,7 +334,7 @@ pub(super) fn chaser_updates(def: &GameDef, st: &mut State, t: u16, rng: &mut dy
         };
         let speed = s.speed;
         grid_active_move(p, block, s, act, speed);
-    }
+    });
 }
 
 /// For a target at offset (`dx`, `dy`), whether a one-pixel step in each of `Dir::BASE` (up, left, down,
