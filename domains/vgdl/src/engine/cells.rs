@@ -125,22 +125,24 @@ impl MaskCache {
 }
 
 /// One type's moving sprites bucketed by the column of their left edge (clamped into the level), for the
-/// touch masks' pair tests: in the grid engine no sprite is wider than a cell, so a sprite can overlap
-/// only sprites whose column is its own or a neighbour, and a counting sort by column is several times
-/// cheaper than sorting by x (a stream of missiles against a few targets).
+/// touch masks' pair tests: a sprite can overlap only bucketed sprites whose left edge lies between its
+/// own right edge and the widest bucketed sprite's width to its left, a column or two, and a counting sort
+/// by column is several times cheaper than sorting by x (a stream of missiles against a few targets).
 #[derive(Default)]
 pub(super) struct Columns {
     /// `items[off[c]..off[c + 1]]` are column `c`'s sprites.
     off: Vec<u32>,
     /// Positions in the bucketed list, column by column.
     items: Vec<u32>,
+    /// The widest bucketed sprite.
+    max_w: i32,
     /// The type bucketed now (the state does not change while the masks are built).
     pub(super) of: Option<u16>,
 }
 
 impl Columns {
-    /// Buckets list `l` (type `t`'s moving sprites). False, and nothing bucketed, when one of them is wider
-    /// than a cell, or the level has no pixel tables.
+    /// Buckets list `l` (type `t`'s moving sprites). False, and nothing bucketed, when the level has no
+    /// pixel tables (continuous physics, which never builds touch masks).
     pub(super) fn fill(&mut self, def: &GameDef, st: &State, l: &[u32], t: u16) -> bool {
         self.of = None;
         let (xs, cols) = (&def.col_of, def.grid.0);
@@ -151,11 +153,10 @@ impl Columns {
         let col = |x: i32| xs[x.clamp(0, xm) as usize] as usize;
         self.off.clear();
         self.off.resize(cols + 2, 0);
+        self.max_w = 0;
         for &j in l {
             let s = &st.sprites[j as usize];
-            if s.w > def.block_size {
-                return false;
-            }
+            self.max_w = self.max_w.max(s.w);
             self.off[col(s.x) + 2] += 1;
         }
         for c in 2..cols + 2 {
@@ -172,14 +173,20 @@ impl Columns {
         true
     }
 
-    /// The positions in the bucketed list of the sprites a rectangle at `x` of width `w` may overlap:
-    /// its own column and its neighbours' (every column for one wider than a cell).
+    /// The positions in the bucketed list of the sprites a rectangle at `x` of width `w` may overlap: those
+    /// whose left edge is in the columns from `x - max_w + 1` to `x + w - 1` (clamped, so the column of a
+    /// pixel only grows with it). With cell-sized sprites, its own column and its neighbours'.
     #[inline]
     pub(super) fn near(&self, def: &GameDef, x: i32, w: i32) -> &[u32] {
-        let (xs, cols) = (&def.col_of, def.grid.0);
-        let c = xs[x.clamp(0, xs.len() as i32 - 1) as usize] as usize;
-        let (c0, c1) = if w <= def.block_size { (c.saturating_sub(1), (c + 1).min(cols - 1)) } else { (0, cols - 1) };
-        &self.items[self.off[c0] as usize..self.off[c1 + 1] as usize]
+        let xs = &def.col_of;
+        let xm = xs.len() as i32 - 1;
+        let col = |x: i32| xs.get(x.clamp(0, xm.max(0)) as usize).map_or(0, |&c| c as usize);
+        if w <= 0 {
+            return &[];
+        }
+        let (c0, c1) = (col(x.saturating_sub(self.max_w.saturating_sub(1))), col(x.saturating_add(w - 1)));
+        let (a, b) = (self.off.get(c0).copied().unwrap_or(0), self.off.get(c1 + 1).copied().unwrap_or(0));
+        self.items.get(a as usize..b as usize).unwrap_or(&[])
     }
 }
 
@@ -211,14 +218,15 @@ mod tests {
     }
 
     /// A sprite finds, through the columns, every sprite of the bucketed list that it overlaps: on the
-    /// states of random play of the games with crowds, including sprites partly or wholly outside the level.
+    /// states of random play of the games with crowds, including sprites partly or wholly outside the level,
+    /// and in copies where some sprites are two or three cells wide.
     #[test]
     fn the_columns_hold_every_overlapping_sprite() {
         use rand::rngs::SmallRng;
         use rand::{Rng, SeedableRng};
         use rhea_core::Game;
         let dir = std::path::Path::new(crate::BUNDLED_GAMES_DIR);
-        let (mut pairs, mut outside) = (0, 0);
+        let (mut pairs, mut outside, mut wide) = (0, 0, 0);
         for name in ["seaquest", "chopper", "survivezombies", "aliens", "infection"] {
             let text = std::fs::read_to_string(dir.join(format!("{name}.txt"))).unwrap();
             let lt = std::fs::read_to_string(dir.join(format!("{name}_lvl0.txt"))).unwrap();
@@ -234,21 +242,31 @@ mod tests {
                 let legal = game.legal_actions(&s);
                 let a = legal[rng.random_range(0..legal.len())];
                 game.advance(&mut s, a, &mut rng);
-                let all: Vec<u32> = (0..s.sprites.len() as u32).collect();
-                assert!(columns.fill(def, &s, &all, 0), "{name}: a sprite wider than a cell");
-                for a in &s.sprites {
-                    let near = columns.near(def, a.x, a.w);
-                    outside += usize::from(a.x < 0 || a.x + a.w > def.grid.0 as i32 * def.block_size);
-                    for (p, b) in s.sprites.iter().enumerate() {
-                        if crate::world::rects_intersect((a.x, a.y, a.w, a.h), (b.x, b.y, b.w, b.h)) {
-                            pairs += 1;
-                            assert!(near.contains(&(p as u32)), "{name}: {a:?} misses {b:?}");
+                let mut widened = s.clone();
+                for (k, sp) in widened.sprites.iter_mut().enumerate().filter(|(k, _)| k % 4 == 0) {
+                    sp.w *= 2 + (k % 8 == 0) as i32;
+                }
+                for st in [&s, &widened] {
+                    let all: Vec<u32> = (0..st.sprites.len() as u32).collect();
+                    assert!(columns.fill(def, st, &all, 0), "{name}: no pixel tables");
+                    for a in &st.sprites {
+                        let near = columns.near(def, a.x, a.w);
+                        outside += usize::from(a.x < 0 || a.x + a.w > def.grid.0 as i32 * def.block_size);
+                        for (p, b) in st.sprites.iter().enumerate() {
+                            if crate::world::rects_intersect((a.x, a.y, a.w, a.h), (b.x, b.y, b.w, b.h)) {
+                                pairs += 1;
+                                wide += usize::from(a.w > def.block_size || b.w > def.block_size);
+                                assert!(near.contains(&(p as u32)), "{name}: {a:?} misses {b:?}");
+                            }
                         }
                     }
                 }
             }
         }
-        assert!(pairs > 1000 && outside > 10, "{pairs} overlapping pairs, {outside} sprites outside");
+        assert!(
+            pairs > 1000 && outside > 10 && wide > 1000,
+            "{pairs} overlapping pairs, {outside} outside, {wide} wide"
+        );
     }
 
     /// The block masks and the inline path give exactly the OR of the cell masks a rectangle covers

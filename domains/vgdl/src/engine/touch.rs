@@ -28,7 +28,8 @@ const PAY_RATIO: u32 = 3;
 /// Ticks the masks stay off once they did not pay.
 const OFF_TICKS: u32 = 1024;
 
-/// Type pairs with at most this many sprite pairs are tested pairwise, larger ones through a sweep.
+/// Type pairs with at most this many sprite pairs are tested pairwise, larger ones through the longer
+/// list's columns ([`Columns`]).
 const DIRECT_MAX: usize = 64;
 
 /// ... and so are pairs with at most this many sprites on one side, unless the crowd on the other side is
@@ -173,36 +174,32 @@ impl Touch {
             };
             if ta == tb {
                 self_pairs(st, la, keys, &mut hit);
-            } else if la.len() * lb.len() <= DIRECT_MAX
-                || (la.len().min(lb.len()) <= DIRECT_SIDE_MAX
-                    && columns.of != Some(if la.len() >= lb.len() { ta } else { tb }))
-            {
-                for &i in la {
+                return;
+            }
+            // The shorter list searches the longer one: through its columns when it is a crowd (bucketed
+            // once for all its pairs), else directly.
+            let (long, lt, short) = if la.len() >= lb.len() { (la, ta, lb) } else { (lb, tb, la) };
+            let mut found = |j: u32, i: u32| if lt == ta { hit(j, i) } else { hit(i, j) };
+            let bucketed = columns.of == Some(lt);
+            let direct = la.len() * lb.len() <= DIRECT_MAX || (short.len() <= DIRECT_SIDE_MAX && !bucketed);
+            if !direct && (bucketed || columns.fill(def, st, long, lt)) {
+                for &i in short {
                     let r = moving_rect(st, i);
-                    for &j in lb {
+                    for &p in columns.near(def, r.0, r.2) {
+                        let j = long[p as usize];
                         if overlap(r, moving_rect(st, j)) {
-                            hit(i, j);
+                            found(j, i);
                         }
                     }
                 }
             } else {
-                // The longer list is bucketed by column (or, with a sprite wider than a cell, sorted by x);
-                // the shorter one searches it.
-                let (long, lt, short) = if la.len() >= lb.len() { (la, ta, lb) } else { (lb, tb, la) };
-                let mut found = |j: u32, i: u32| if lt == ta { hit(j, i) } else { hit(i, j) };
-                if columns.of == Some(lt) || columns.fill(def, st, long, lt) {
-                    for &i in short {
-                        let r = moving_rect(st, i);
-                        for &p in columns.near(def, r.0, r.2) {
-                            let j = long[p as usize];
-                            if overlap(r, moving_rect(st, j)) {
-                                found(j, i);
-                            }
+                for &i in short {
+                    let r = moving_rect(st, i);
+                    for &j in long {
+                        if overlap(r, moving_rect(st, j)) {
+                            found(j, i);
                         }
                     }
-                } else {
-                    let max_w = sort_by_x(st, long, keys);
-                    search_sorted(st, long, keys, max_w, short, &mut found);
                 }
             }
         };
@@ -409,37 +406,6 @@ fn self_pairs(st: &State, l: &[u32], keys: &mut Vec<u64>, hit: &mut impl FnMut(u
             let j = l[k2 as u32 as usize];
             if overlap(r, moving_rect(st, j)) {
                 hit(i, j);
-            }
-        }
-    }
-}
-
-/// Fills `keys` with list `l` sorted by x ([`sweep_key`]s of positions in `l`); returns its widest width.
-fn sort_by_x(st: &State, l: &[u32], keys: &mut Vec<u64>) -> i32 {
-    keys.clear();
-    let mut max_w = 0;
-    for (p, &j) in l.iter().enumerate() {
-        let r = moving_rect(st, j);
-        max_w = max_w.max(r.2);
-        keys.push(sweep_key(r.0, p as u32));
-    }
-    keys.sort_unstable();
-    max_w
-}
-
-/// Every overlapping pair of a sprite of `sorted` (whose keys [`sort_by_x`] made, widest `max_w`) and one
-/// of `others` (distinct lists of distinct types), as `hit(from sorted, from others)`.
-fn search_sorted(st: &State, sorted: &[u32], keys: &[u64], max_w: i32, others: &[u32], hit: &mut impl FnMut(u32, u32)) {
-    for &i in others {
-        let r = moving_rect(st, i);
-        let lo = keys.partition_point(|&k| sweep_x(k) <= r.0 - max_w);
-        for &k in &keys[lo..] {
-            if sweep_x(k) >= r.0 + r.2 {
-                break;
-            }
-            let j = sorted[k as u32 as usize];
-            if overlap(r, moving_rect(st, j)) {
-                hit(j, i);
             }
         }
     }
