@@ -64,11 +64,12 @@ pub(super) fn mark_inert(def: &mut GameDef, rules: &Rules) {
             _ => SpriteLoop::General,
         };
     }
-    // A chaser whose targets include its own type would move them during its type's loop.
+    // A chaser whose targets include its own type would move them during its type's loop (one without a
+    // target only moves passively, which the loop does too).
     for t in 0..def.types.len() {
         let td = &def.types[t];
         if td.sprite_loop == SpriteLoop::Chase
-            && td.props.itype.is_none_or(|target| def.subtypes.of(target).contains(&(t as u16)))
+            && td.props.itype.is_some_and(|target| def.subtypes.of(target).contains(&(t as u16)))
         {
             def.types[t].sprite_loop = SpriteLoop::General;
         }

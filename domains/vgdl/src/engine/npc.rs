@@ -5,7 +5,7 @@ use rand::RngCore;
 use super::Scratch;
 use super::chase::{distance, keep_nearest};
 use crate::classes::SpriteClass;
-use crate::def::GameDef;
+use crate::def::{GameDef, Props};
 use crate::java_random::JavaDraws;
 use crate::physics::{
     active_movement, base_update, grid_active_move, grid_base_update, grid_update_passive, pre_movement, update_passive,
@@ -82,22 +82,18 @@ fn chaser_update_in<const CONT: bool>(
     dirs.clear();
     for &j in targets.iter() {
         let (tx, ty, _, _) = rect(def, st, j);
+        if !CONT {
+            grid_steps(p, &me, (tx, ty), |k| dirs.push(Dir::BASE[k]));
+            continue;
+        }
         let dist = distance(CONT, (me.x, me.y), (tx, ty));
         if p.max_distance != -1.0 && dist > p.max_distance as f32 as f64 {
             continue;
         }
-        if CONT {
-            for d in Dir::BASE {
-                let nd = distance(CONT, (me.x + d.x as i32, me.y + d.y as i32), (tx, ty));
-                if (p.fleeing && dist < nd) || (!p.fleeing && dist > nd) {
-                    dirs.push(d);
-                }
-            }
-        } else {
-            for (d, c) in Dir::BASE.into_iter().zip(closer_steps(tx - me.x, ty - me.y)) {
-                if c != p.fleeing {
-                    dirs.push(d);
-                }
+        for d in Dir::BASE {
+            let nd = distance(CONT, (me.x + d.x as i32, me.y + d.y as i32), (tx, ty));
+            if (p.fleeing && dist < nd) || (!p.fleeing && dist > nd) {
+                dirs.push(d);
             }
         }
     }
@@ -289,47 +285,27 @@ pub(super) fn chaser_updates(def: &GameDef, st: &mut State, t: u16, rng: &mut dy
             }
             keep_nearest(targets, &mut best, k as u32, distance(false, (me.x, me.y), (x, y)));
         }
-        let act = match targets.as_slice() {
-            [] => random_dir(p.cons, s, rng),
-            &[k] => {
-                // One nearest target (the usual chase of the avatar): its steps fit in four bytes.
-                let (tx, ty) = corners[k as usize];
-                let mut steps = [0u8; 4];
-                let mut n = 0;
-                let dist = distance(false, (me.x, me.y), (tx, ty));
-                if p.max_distance == -1.0 || dist <= p.max_distance as f32 as f64 {
-                    for (k, c) in closer_steps(tx - me.x, ty - me.y).into_iter().enumerate() {
-                        if c != p.fleeing {
-                            steps[n] = k as u8;
-                            n += 1;
-                        }
-                    }
-                }
-                if n == 0 {
-                    random_dir(p.cons, s, rng)
-                } else {
-                    Dir::BASE[steps[rng.java_next_int(n as i32) as usize] as usize]
-                }
+        let act = if let &[k] = targets.as_slice() {
+            // One nearest target (the usual chase of the avatar): its steps fit in four bytes.
+            let (mut steps, mut n) = ([0u8; 4], 0);
+            grid_steps(p, &me, corners[k as usize], |k| {
+                steps[n] = k as u8;
+                n += 1;
+            });
+            if n == 0 {
+                random_dir(p.cons, s, rng)
+            } else {
+                Dir::BASE[steps[rng.java_next_int(n as i32) as usize] as usize]
             }
-            ks => {
-                dirs.clear();
-                for &k in ks {
-                    let (tx, ty) = corners[k as usize];
-                    let dist = distance(false, (me.x, me.y), (tx, ty));
-                    if p.max_distance != -1.0 && dist > p.max_distance as f32 as f64 {
-                        continue;
-                    }
-                    for (d, c) in Dir::BASE.into_iter().zip(closer_steps(tx - me.x, ty - me.y)) {
-                        if c != p.fleeing {
-                            dirs.push(d);
-                        }
-                    }
-                }
-                if dirs.is_empty() {
-                    random_dir(p.cons, s, rng)
-                } else {
-                    dirs[rng.java_next_int(dirs.len() as i32) as usize]
-                }
+        } else {
+            dirs.clear();
+            for &k in targets.iter() {
+                grid_steps(p, &me, corners[k as usize], |k| dirs.push(Dir::BASE[k]));
+            }
+            if dirs.is_empty() {
+                random_dir(p.cons, s, rng)
+            } else {
+                dirs[rng.java_next_int(dirs.len() as i32) as usize]
             }
         };
         let speed = s.speed;
@@ -337,12 +313,22 @@ pub(super) fn chaser_updates(def: &GameDef, st: &mut State, t: u16, rng: &mut dy
     });
 }
 
-/// For a target at offset (`dx`, `dy`), whether a one-pixel step in each of `Dir::BASE` (up, left, down,
-/// right) shortens the city-block distance: towards it on that axis. Every other step lengthens it (also
-/// when level with the target on that axis), as comparing the distances themselves would tell.
-#[inline]
-fn closer_steps(dx: i32, dy: i32) -> [bool; 4] {
-    [dy < 0, dx < 0, dy > 0, dx > 0]
+/// A grid chaser's moves for one target at `t` (GVGAI's `movesToward`): calls `step` with the index in
+/// `Dir::BASE` (up, left, down, right) of each one-pixel step that shortens the city-block distance
+/// (towards the target on that axis) or, for a fleeing one, lengthens it (every other step, also when
+/// level with the target on that axis), as comparing the distances themselves would tell; none beyond
+/// `max_distance`.
+#[inline(always)]
+fn grid_steps(p: &Props, me: &Seer, t: (i32, i32), mut step: impl FnMut(usize)) {
+    if p.max_distance != -1.0 && distance(false, (me.x, me.y), t) > p.max_distance as f32 as f64 {
+        return;
+    }
+    let (dx, dy) = (t.0 - me.x, t.1 - me.y);
+    for (k, closer) in [dy < 0, dx < 0, dy > 0, dx > 0].into_iter().enumerate() {
+        if closer != p.fleeing {
+            step(k);
+        }
+    }
 }
 
 /// What GVGAI's `update` does for sprite `i`, whose type's class is `class`.
@@ -451,7 +437,10 @@ mod tests {
     fn the_type_loops_are_the_sprite_updates() {
         let dir = std::path::Path::new(crate::BUNDLED_GAMES_DIR);
         let mut chasing = 0;
-        for name in ["chase", "survivezombies", "lemmings", "infection", "chopper", "seaquest"] {
+        // Chasers of one target (chase, survivezombies, lemmings) and of many, with ties (missilecommand's
+        // cities, plaqueattack's teeth, waitforbreakfast's tables), beside missiles and random movers.
+        let games = ["chase", "survivezombies", "lemmings", "missilecommand", "plaqueattack", "waitforbreakfast"];
+        for name in games.into_iter().chain(["infection", "chopper", "seaquest"]) {
             let text = std::fs::read_to_string(dir.join(format!("{name}.txt"))).unwrap();
             for level in 0..5 {
                 let lt = std::fs::read_to_string(dir.join(format!("{name}_lvl{level}.txt"))).unwrap();
