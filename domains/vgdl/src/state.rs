@@ -150,6 +150,12 @@ pub(crate) fn type_bit(t: u16) -> u64 {
     1u64 << (t % 64)
 }
 
+/// Whether a game of `types` types gives each its own [`type_bit`], so that a set bit is certain too.
+#[inline]
+pub(crate) fn type_bits_exact(types: usize) -> bool {
+    types <= 64
+}
+
 /// The whole per-episode state of a VGDL game.
 #[derive(Debug, Default)]
 pub struct State {

@@ -47,7 +47,7 @@ pub(crate) struct LinePlan {
 
 /// Lays the pair lines out for the search.
 pub(crate) fn plan(def: &GameDef, rules: &Rules) -> LinePlan {
-    let mut plan = LinePlan { exact: def.types.len() <= 64, ..LinePlan::default() };
+    let mut plan = LinePlan { exact: crate::state::type_bits_exact(def.types.len()), ..LinePlan::default() };
     for (a, b, efs) in &rules.pairs {
         let (types_a, types_b) = (def.subtypes.bits(*a), def.subtypes.bits(*b));
         for &e in efs {

@@ -8,7 +8,7 @@
 //! a fresh JVM). Counters listed after their StopCounter are exact in any case.
 
 use crate::def::{GameDef, TermKind};
-use crate::state::{NONE, Sprite, State, Winner, type_bit};
+use crate::state::{NONE, Sprite, State, Winner, type_bit, type_bits_exact};
 use crate::world::{group_len, live_count};
 
 /// The types one termination counts, laid out once per game (`GameDef::counted`, one per termination):
@@ -47,7 +47,7 @@ pub(crate) fn plan(def: &GameDef) -> Vec<Counted> {
                 }
             }
             c.bits = c.others.iter().chain(&c.avatars).fold(0, |m, &t| m | type_bit(t));
-            c.by_bits = def.types.len() <= 64 && c.avatars.is_empty();
+            c.by_bits = type_bits_exact(def.types.len()) && c.avatars.is_empty();
             c
         })
         .collect()
