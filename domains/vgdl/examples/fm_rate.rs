@@ -72,19 +72,27 @@ fn main() {
             // States along a recorded episode (an agent's, from `rhea play --save-actions`), 256 of them
             // evenly spaced from tick `from` on.
             let path = dir.join(format!("{name}.actions.txt"));
-            let Some(file) = std::fs::read_to_string(&path)
-                .ok()
-                .and_then(|t| rhea_vgdl::parse_actions_file(&t, &path.display().to_string()).ok())
-            else {
+            let Ok(text) = std::fs::read_to_string(&path) else {
                 eprintln!("skipping {name}: no action file {}", path.display());
                 continue;
             };
+            let file = match rhea_vgdl::parse_actions_file(&text, &path.display().to_string()) {
+                Ok(f) => f,
+                Err(e) => {
+                    eprintln!("skipping {name}: {e}");
+                    continue;
+                }
+            };
             let mut along = Vec::new();
-            let _ = rhea_vgdl::replay::replay_observed(&game, &file, None, &mut |s, _| {
+            let replayed = rhea_vgdl::replay::replay_observed(&game, &file, None, &mut |s, _| {
                 if game.tick(s) >= from && !game.is_over(s) {
                     along.push(s.clone());
                 }
             });
+            if let Err(e) = replayed {
+                eprintln!("skipping {name}: {}: {e}", path.display());
+                continue;
+            }
             if along.is_empty() {
                 eprintln!("skipping {name}: the episode ends before tick {from}");
                 continue;
