@@ -52,6 +52,19 @@ pub struct Stratum {
     pub errors: usize,
 }
 
+/// One game's share of a projection ([`Estimate::by_game`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct GameCost {
+    /// The game.
+    pub game: String,
+    /// Its runs in the grid.
+    pub runs: usize,
+    /// Projected CPU seconds of its runs.
+    pub cpu_s: f64,
+    /// Projected forward-model calls of its runs.
+    pub fm_calls: f64,
+}
+
 /// The projection for a whole grid.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Estimate {
@@ -75,18 +88,18 @@ impl Estimate {
         self.projected_cpu_s / self.threads.max(1) as f64
     }
 
-    /// Per game, in grid order: (game, runs, projected CPU seconds, projected forward-model calls).
-    pub fn by_game(&self) -> Vec<(String, usize, f64, f64)> {
-        let mut games: Vec<(String, usize, f64, f64)> = Vec::new();
+    /// The projection per game, in grid order.
+    pub fn by_game(&self) -> Vec<GameCost> {
+        let mut games: Vec<GameCost> = Vec::new();
         for s in &self.strata {
-            let i = games.iter().position(|g| g.0 == s.game).unwrap_or_else(|| {
-                games.push((s.game.clone(), 0, 0.0, 0.0));
+            let i = games.iter().position(|g| g.game == s.game).unwrap_or_else(|| {
+                games.push(GameCost { game: s.game.clone(), runs: 0, cpu_s: 0.0, fm_calls: 0.0 });
                 games.len() - 1
             });
             let g = &mut games[i];
-            g.1 += s.runs;
-            g.2 += s.mean_cpu_s * s.runs as f64;
-            g.3 += s.mean_fm_calls * s.runs as f64;
+            g.runs += s.runs;
+            g.cpu_s += s.mean_cpu_s * s.runs as f64;
+            g.fm_calls += s.mean_fm_calls * s.runs as f64;
         }
         games
     }
@@ -120,17 +133,20 @@ impl Estimate {
         }
         let mut games = self.by_game();
         if games.len() > 1 {
-            games.sort_by(|a, b| b.2.total_cmp(&a.2));
+            games.sort_by(|a, b| b.cpu_s.total_cmp(&a.cpu_s));
             out.push_str("\n| game | runs | projected CPU-hours | share | µs per forward-model call |\n");
             out.push_str("|---|---:|---:|---:|---:|\n");
             let total = self.projected_cpu_s.max(f64::MIN_POSITIVE);
-            for (game, runs, cpu, calls) in &games {
-                let per_call = if *calls > 0.0 { format!("{:.2}", 1e6 * cpu / calls) } else { "-".to_string() };
+            for g in &games {
+                let per_call =
+                    if g.fm_calls > 0.0 { format!("{:.2}", 1e6 * g.cpu_s / g.fm_calls) } else { "-".to_string() };
                 let _ = writeln!(
                     out,
-                    "| {game} | {runs} | {:.2} | {:.1}% | {per_call} |",
-                    cpu / 3600.0,
-                    100.0 * cpu / total
+                    "| {} | {} | {:.2} | {:.1}% | {per_call} |",
+                    g.game,
+                    g.runs,
+                    g.cpu_s / 3600.0,
+                    100.0 * g.cpu_s / total
                 );
             }
         }

@@ -66,12 +66,21 @@ fn the_projection_is_the_sampled_mean_times_each_stratum() {
     assert!(md.contains("| A | P=1,L=3 |") && md.contains("projected:") && md.contains("forward-model calls"), "{md}");
     // The per-game table splits the same total.
     let games = est.by_game();
-    assert_eq!(games.iter().map(|g| g.0.as_str()).collect::<Vec<_>>(), ["gridwalk", "gridwalk-slip"]);
-    assert_eq!(games.iter().map(|g| g.1).sum::<usize>(), est.total_runs);
-    let by_game: f64 = games.iter().map(|g| g.2).sum();
+    assert_eq!(games.iter().map(|g| g.game.as_str()).collect::<Vec<_>>(), ["gridwalk", "gridwalk-slip"]);
+    assert_eq!(games.iter().map(|g| g.runs).sum::<usize>(), est.total_runs);
+    let by_game: f64 = games.iter().map(|g| g.cpu_s).sum();
     assert!((by_game - est.projected_cpu_s).abs() <= 1e-9 * by_game.max(1.0));
-    assert!((games.iter().map(|g| g.3).sum::<f64>() - est.projected_fm_calls).abs() < 1e-6 * est.projected_fm_calls);
+    let calls: f64 = games.iter().map(|g| g.fm_calls).sum();
+    assert!((calls - est.projected_fm_calls).abs() < 1e-6 * est.projected_fm_calls);
     assert!(md.contains("| game | runs |") && md.contains("| gridwalk-slip | 36 |"), "{md}");
+    // Dearest first, each row with its own cost per call.
+    let row = |g: &rhea_lab::estimate::GameCost| {
+        md.lines().position(|l| l.starts_with(&format!("| {} | {} |", g.game, g.runs))).unwrap()
+    };
+    let (dear, cheap) = if games[0].cpu_s >= games[1].cpu_s { (&games[0], &games[1]) } else { (&games[1], &games[0]) };
+    assert!(row(dear) < row(cheap), "{md}");
+    let line = md.lines().nth(row(dear)).unwrap();
+    assert!(line.ends_with(&format!("| {:.2} |", 1e6 * dear.cpu_s / dear.fm_calls)), "{line}");
 }
 
 /// The projection's accuracy, on the machine-independent cost: forward-model calls projected from half
