@@ -35,15 +35,17 @@ pub(super) fn static_mask_of(def: &GameDef, r: Rect) -> u64 {
     // The common case, inline: a rectangle inside the level (its ends index the pixel tables) and no larger
     // than a cell, so its cells are one of the 1x1 to 2x2 blocks.
     let (x, y, w, h) = r;
-    if x >= 0 && y >= 0 && w > 0 && h > 0 {
-        let (cols, rows) = (&def.col_of, &def.row_of);
-        if let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) =
-            (cols.get(x as usize), cols.get((x + w - 1) as usize), rows.get(y as usize), rows.get((y + h - 1) as usize))
-        {
-            let (x0, x1, y0, y1) = (usize::from(x0), usize::from(x1), usize::from(y0), usize::from(y1));
-            if x1 - x0 <= 1 && y1 - y0 <= 1 {
-                return block_mask(def, x0, x1, y0, y1);
-            }
+    let (cols, rows) = (&def.col_of, &def.row_of);
+    // Both ends inside the tables (as unsigned, a negative start is out of range too), tested at once and
+    // without a branch each; the start indexes at most the end, so its load needs no bounds test of its own.
+    let (x1p, y1p) =
+        (x.wrapping_add(w).wrapping_sub(1) as u32 as usize, y.wrapping_add(h).wrapping_sub(1) as u32 as usize);
+    let (x0p, y0p) = (x as u32 as usize, y as u32 as usize);
+    if (w > 0) & (h > 0) & (x0p <= x1p) & (y0p <= y1p) & (x1p < cols.len()) & (y1p < rows.len()) {
+        let (x0, x1) = (usize::from(cols[x0p.min(x1p)]), usize::from(cols[x1p]));
+        let (y0, y1) = (usize::from(rows[y0p.min(y1p)]), usize::from(rows[y1p]));
+        if x1 - x0 <= 1 && y1 - y0 <= 1 {
+            return block_mask(def, x0, x1, y0, y1);
         }
     }
     static_mask_general(def, r)
