@@ -24,8 +24,8 @@ pub(crate) fn update_pos(p: &Props, s: &mut Sprite, dir: Dir, speed_px: i32) -> 
     if p.cooldown <= s.lastmove && (dir.x.abs() + dir.y.abs() != 0.0) {
         // In i64 then clamped: a sprite that leaves the level with no EOS effect keeps moving, and
         // speeds are bounded but the moves per tick are not (effects may move sprites again).
-        // A grid move is along one axis: the other component is 0, which would add nothing to a position
-        // that is already within the limit.
+        // A component of 0 (the other axis of every grid move) adds nothing to a position, which every
+        // write keeps within the limit.
         if dir.x != 0.0 {
             s.x = (i64::from(s.x) + (dir.x * speed as f64) as i64).clamp(-POS_LIMIT, POS_LIMIT) as i32;
         }

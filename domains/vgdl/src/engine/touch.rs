@@ -22,10 +22,9 @@ const REFRESH_MAX: usize = 16;
 /// Ticks over which the masks' savings are weighed against their cost.
 const WINDOW: u32 = 64;
 
-/// The masks stay on while they save this many searches per search or refresh made. Along the states a
-/// study plays (mid-episode, crowded), 3 switched them off where they paid: on chase, lemmings, digdug
-/// and infection they save 9 to 17% of the instructions at ratio 1; on first ticks 1 and 3 choose alike
-/// (issue #16's sixth session, docs/performance.md).
+/// The masks stay on while they save this many searches per search or refresh made. Along whole A-Vanilla
+/// episodes, ratio 1 against 3 cut lemmings' instructions 13%, digdug's 4.4% and chase's 3.6%, and raised
+/// infection's 1.5%; on first ticks the two choose alike (issue #16's sixth session, docs/performance.md).
 const PAY_RATIO: u32 = 1;
 
 /// Ticks the masks stay off once they did not pay.
